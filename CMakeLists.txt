@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(motiond VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOTION_STRICT "Treat warnings as errors" OFF)
+option(MOTION_SANITIZE_ADDRESS "Build with AddressSanitizer and UBSan" OFF)
+option(MOTION_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+option(MOTION_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MOTION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
+include(cmake/motion_library.cmake)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_subdirectory(rt)
+add_subdirectory(control)
+add_subdirectory(drivers)
+add_subdirectory(config)
+add_subdirectory(daemon)
+add_subdirectory(tools)
+
+if(MOTION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+# Sanitizers apply to every target in the tree, so a test sees the same instrumentation as the code.
+if(MOTION_SANITIZE_ADDRESS AND MOTION_SANITIZE_THREAD)
+  message(FATAL_ERROR "MOTION_SANITIZE_ADDRESS and MOTION_SANITIZE_THREAD are mutually exclusive")
+endif()
+if(MOTION_SANITIZE_ADDRESS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MOTION_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()

@@ -1,0 +1,1 @@
+motion_library(NAME motion_config DEPS yaml-cpp)

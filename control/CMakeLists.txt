@@ -1,0 +1,1 @@
+motion_library(NAME motion_control DEPS Eigen3::Eigen)

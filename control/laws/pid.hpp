@@ -1,0 +1,55 @@
+#pragma once
+
+#include "control/laws/controller.hpp"
+#include "control/models/dynamics_model.hpp"
+
+namespace motion::control {
+
+enum class AntiWindup : std::uint8_t {
+  kNone,             ///< plain integration (for comparison only)
+  kConditional,      ///< integrate only while unsaturated, or while the error unwinds the output
+  kBackCalculation,  ///< feed the saturation excess back into the integrator with gain kaw
+};
+
+struct PidAxisGains {
+  double kp = 0.0;   ///< N m / rad
+  double ki = 0.0;   ///< N m / (rad s)
+  double kd = 0.0;   ///< N m s / rad
+  double kaw = 0.0;  ///< back-calculation gain (1/s); 0 picks sqrt(ki/kd) style default 1/Tt
+};
+
+struct PidConfig {
+  PidAxisGains axis[kMaxJoints];
+  JointVector torque_limit_nm;  ///< symmetric output limit per joint, > 0
+  AntiWindup anti_windup = AntiWindup::kBackCalculation;
+  bool gravity_feedforward = true;
+  bool acceleration_feedforward = false;  ///< adds diag(M(q)) q̈_ref when a model is given
+};
+
+/// Independent-joint PID with anti-windup, output saturation and gravity feedforward:
+///   τ = sat(Kp e + I + Kd ė + ĝ(q)),  İ = Ki e (+ kaw (τ_sat − τ) for back-calculation).
+/// The integral state is kept in torque units so that both anti-windup rules act on it directly.
+class PidController final : public Controller {
+ public:
+  /// `model` (may be null) gives the gravity feedforward; it must outlive the controller.
+  PidController(Eigen::Index dof, const PidConfig& config, DynamicsModel* model) noexcept;
+
+  Eigen::Index dof() const noexcept override { return n_; }
+  void reset(const JointState& state) noexcept override;
+  LawStatus update(const JointReference& reference, const JointState& state, double dt_s,
+                   JointVector& tau_nm) noexcept override;
+
+  /// Swaps gains at a cycle boundary; the integral is kept (bumpless). RT-safe.
+  void set_gains(const PidConfig& config) noexcept { config_ = config; }
+  const JointVector& integral() const noexcept { return integral_; }
+
+ private:
+  Eigen::Index n_;
+  PidConfig config_;
+  DynamicsModel* model_;
+  JointVector integral_;
+  JointVector gravity_;
+  JointMatrix mass_;
+};
+
+}  // namespace motion::control

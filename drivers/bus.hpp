@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "drivers/process_image.hpp"
+#include "rt/event.hpp"
+#include "rt/time.hpp"
+
+namespace motion::drivers {
+
+enum class BusStatus : std::uint8_t {
+  kOk = 0,        ///< exchange done
+  kDegraded = 1,  ///< exchange done, but something was lost (a frame, a sample); see events
+  kFault = 2,     ///< the bus cannot be trusted this cycle: stop the group
+};
+
+/// Where a bus reports events from inside the cycle. RT-safe implementations only.
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  virtual void post(rt::Severity severity, rt::EventCode code, int axis, double value = 0.0,
+                    double limit = 0.0, const std::uint8_t* raw = nullptr,
+                    std::size_t raw_len = 0) noexcept = 0;
+};
+
+/// A set of drives that share one transport and one cycle.
+/// Lifecycle (non-RT, may throw std::runtime_error with a clear message):
+///   configure() → activate() → [cycle: receive(), transmit()]* → deactivate().
+class Bus {
+ public:
+  virtual ~Bus() = default;
+  virtual const std::string& name() const noexcept = 0;
+  virtual std::size_t axis_count() const noexcept = 0;
+
+  /// Opens the transport and brings the drives to a state where cyclic exchange can start.
+  /// Non-RT. Throws on failure (e.g. a node never boots) before anything is enabled.
+  virtual void activate() = 0;
+  /// Stops cyclic exchange and releases the transport. Non-RT.
+  virtual void deactivate() noexcept = 0;
+
+  /// Reads the drives' inputs for cycle t_k into `image.feedback`. RT-safe.
+  virtual BusStatus receive(rt::Nanos t_k, ProcessImage& image, EventSink& events) noexcept = 0;
+  /// Sends `image.command` to apply at t_k (for CAN: RPDOs, then SYNC). RT-safe.
+  virtual BusStatus transmit(rt::Nanos t_k, const ProcessImage& image, EventSink& events) noexcept = 0;
+};
+
+}  // namespace motion::drivers

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "rt/time.hpp"
+
+namespace motion::rt {
+
+enum class Severity : std::uint8_t { kInfo = 0, kWarning = 1, kFault = 2 };
+
+/// Everything the RT side can report. One doc line per value; the non-RT side turns a code into
+/// text (see `event_name`).
+enum class EventCode : std::uint16_t {
+  kStateChange = 1,        ///< group state changed; value = new state, limit = old state
+  kDriveFault = 10,        ///< statusword reports Fault / Fault Reaction Active
+  kEmergency = 11,         ///< EMCY frame received; raw holds its 8 bytes
+  kHeartbeatLost = 12,     ///< consumer heartbeat time elapsed without a heartbeat
+  kFeedbackStale = 13,     ///< no fresh feedback for the configured number of cycles
+  kFrameError = 14,        ///< malformed frames in a row exceeded the limit
+  kBusErrorPassive = 15,   ///< CAN controller error passive
+  kBusOff = 16,            ///< CAN controller bus-off: all axes on the bus are lost
+  kOverrun = 20,           ///< one cycle ended after the next planned wake
+  kOverrunLimit = 21,      ///< K overruns in a row
+  kFollowingError = 30,    ///< |q_ref − q| above the limit; value = error, limit = limit
+  kNonFinite = 31,         ///< NaN/Inf in feedback or in a controller output
+  kPositionLimit = 32,     ///< soft position limit reached
+  kVelocityLimit = 33,     ///< soft velocity limit exceeded
+  kTorqueSaturated = 34,   ///< a law's torque output was clipped to the limit (warning)
+  kCommandDeadline = 40,   ///< a streaming command's deadline passed: ramp to zero
+  kQuickStop = 41,         ///< a quick stop (group stop) was commanded
+  kEStop = 42,             ///< e-stop input or command
+  kMotionDone = 50,        ///< a move reached its end
+};
+
+/// One event, a plain value that crosses the RT → non-RT queue.
+struct Event {
+  std::uint64_t sequence = 0;  ///< gap-free per process; a gap on the reader side means drops
+  std::uint64_t cycle = 0;     ///< k of the cycle that raised it
+  Nanos t_k = 0;
+  Severity severity = Severity::kInfo;
+  EventCode code = EventCode::kStateChange;
+  std::int16_t axis = -1;      ///< axis index, or -1 for the whole group
+  double value = 0.0;
+  double limit = 0.0;
+  std::array<std::uint8_t, 8> raw{};
+  std::uint8_t raw_len = 0;
+};
+
+/// Stable snake_case name of a code, for logs and telemetry.
+const char* event_name(EventCode code) noexcept;
+const char* severity_name(Severity severity) noexcept;
+
+}  // namespace motion::rt
