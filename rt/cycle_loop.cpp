@@ -73,7 +73,8 @@ void CycleLoop::run() noexcept {
     }
   }
   summaries_.publish(summarize(stats_));
-  running_.store(false, std::memory_order_release);
+  running_.store(false, std::memory_order_relaxed);
+  finished_.store(true, std::memory_order_release);
 }
 
 }  // namespace motion::rt

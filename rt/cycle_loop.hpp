@@ -61,6 +61,8 @@ class CycleLoop {
   /// Cycles executed so far; the supervisor feeds the watchdog only while this advances. Any thread.
   std::uint64_t cycle_counter() const noexcept { return counter_.load(std::memory_order_relaxed); }
   bool running() const noexcept { return running_.load(std::memory_order_acquire); }
+  /// True once `run()` has returned; its acquire makes `stats()` safe to read. Any thread.
+  bool finished() const noexcept { return finished_.load(std::memory_order_acquire); }
 
   /// Non-RT reader of the periodic summaries.
   bool read_summary(StatsSummary& out) noexcept { return summaries_.read(out); }
@@ -75,10 +77,11 @@ class CycleLoop {
   CycleStats stats_;
   LatestValue<StatsSummary> summaries_;
   // Flags and counters below are relaxed: each is a single value with no data published behind it,
-  // except running_, whose release on exit publishes stats_ to a reader that acquires it.
+  // except finished_, whose release on exit publishes stats_ to a reader that acquires it.
   std::atomic<bool> shutdown_{false};
   std::atomic<bool> stop_{false};
   std::atomic<bool> running_{false};
+  std::atomic<bool> finished_{false};
   std::atomic<std::uint64_t> counter_{0};
 };
 

@@ -1,0 +1,189 @@
+#include "daemon/assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/laws/pid.hpp"
+#include "control/models/two_link_arm.hpp"
+#include "control/plants/rigid_plant.hpp"
+#include "drivers/sim/sim_bus.hpp"
+
+namespace motion::daemon {
+namespace {
+
+const config::AxisConfig& find_axis(const config::Config& c, const std::string& name) {
+  for (const auto& a : c.axes) {
+    if (a.name == name) return a;
+  }
+  throw std::runtime_error("axis '" + name + "' is not defined");
+}
+
+/// A rigid plant together with the model it integrates (the plant only borrows it).
+class ModelPlant final : public control::Plant {
+ public:
+  ModelPlant(std::unique_ptr<control::DynamicsModel> model, const control::JointFriction& friction)
+      : model_(std::move(model)), plant_(*model_, friction) {}
+  Eigen::Index dof() const noexcept override { return plant_.dof(); }
+  void reset(const control::JointVector& q, const control::JointVector& qd) noexcept override { plant_.reset(q, qd); }
+  void step(double dt, const control::JointVector& tau) noexcept override { plant_.step(dt, tau); }
+  const control::JointVector& position() const noexcept override { return plant_.position(); }
+  const control::JointVector& velocity() const noexcept override { return plant_.velocity(); }
+  double energy() noexcept override { return plant_.energy(); }
+
+ private:
+  std::unique_ptr<control::DynamicsModel> model_;
+  control::RigidPlant plant_;
+};
+
+std::unique_ptr<control::DynamicsModel> make_model(const std::string& plant) {
+  if (plant == "rigid_2link") return std::make_unique<control::TwoLinkArm>();
+  throw std::runtime_error("unknown plant '" + plant + "'");
+}
+
+std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::BusConfig& b) {
+  if (b.backend != "sim") throw std::runtime_error("bus '" + b.name + "': backend '" + b.backend + "' is not available");
+  if (b.axes.size() > drivers::kMaxAxes) throw std::runtime_error("bus '" + b.name + "': too many axes");
+  drivers::SimBusParams p;
+  p.name = b.name;
+  p.period_ns = c.rt.period_us * rt::kNanosPerMicro;
+  p.substeps = b.substeps;
+  p.axis_count = b.axes.size();
+  control::JointFriction friction;
+  for (std::size_t i = 0; i < b.axes.size(); ++i) {
+    const auto& a = find_axis(c, b.axes[i]);
+    auto& s = p.axes[i];
+    s.name = a.name;
+    s.encoder_counts_per_rev = a.encoder_counts_per_rev;
+    s.rated_torque_nm = a.torque_limit_nm;
+    s.initial_position_rad = a.initial_position_rad;
+    auto& f = friction.joint[i];
+    f.coulomb_nm = a.friction.coulomb_nm;
+    f.static_nm = a.friction.static_nm;
+    f.stribeck_velocity_rad_s = a.friction.stribeck_velocity_rad_s;
+    f.viscous_nm_s = a.friction.viscous_nm_s;
+  }
+  auto plant = std::make_unique<ModelPlant>(make_model(b.plant), friction);
+  return std::make_unique<drivers::SimBus>(p, std::move(plant));
+}
+
+control::AntiWindup anti_windup(const std::string& name) {
+  if (name == "none") return control::AntiWindup::kNone;
+  if (name == "conditional") return control::AntiWindup::kConditional;
+  if (name == "back_calculation") return control::AntiWindup::kBackCalculation;
+  throw std::runtime_error("unknown anti_windup '" + name + "'");
+}
+
+/// The law's model of the machine: the plant's model family of the bus the group's first axis is on.
+std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
+  for (const auto& b : c.buses) {
+    if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) != b.axes.end()) {
+      if (b.axes != g.axes) return nullptr;  // a model covers a whole bus's chain only
+      return make_model(b.plant);
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
+  std::vector<std::unique_ptr<drivers::Bus>> buses;
+  for (const auto& b : c.buses) buses.push_back(make_bus(c, b));
+
+  std::vector<std::unique_ptr<AxisGroup>> groups;
+  for (std::size_t gi = 0; gi < c.groups.size(); ++gi) {
+    const auto& g = c.groups[gi];
+    if (g.axes.empty() || g.axes.size() > static_cast<std::size_t>(control::kMaxJoints)) {
+      throw std::runtime_error("group '" + g.name + "': needs 1.." + std::to_string(control::kMaxJoints) + " axes");
+    }
+    GroupParams gp;
+    gp.name = g.name;
+    gp.index = static_cast<std::uint8_t>(gi);
+    gp.dof = static_cast<Eigen::Index>(g.axes.size());
+    gp.velocity_filter_hz = g.velocity_filter_hz;
+    control::PidConfig pid;
+    pid.torque_limit_nm.setZero(gp.dof);
+    pid.anti_windup = anti_windup(g.pid.anti_windup);
+    pid.gravity_feedforward = g.pid.gravity_feedforward;
+    for (std::size_t i = 0; i < g.axes.size(); ++i) {
+      const auto& a = find_axis(c, g.axes[i]);
+      AxisLimits& l = gp.limits[i];
+      l.position_min_rad = a.position_min_rad;
+      l.position_max_rad = a.position_max_rad;
+      l.velocity_rad_s = a.velocity_limit_rad_s;
+      l.acceleration_rad_s2 = a.acceleration_limit_rad_s2;
+      l.jerk_rad_s3 = a.jerk_limit_rad_s3;
+      l.torque_nm = a.torque_limit_nm;
+      l.following_error_rad = a.following_error_limit_rad;
+      pid.torque_limit_nm[static_cast<Eigen::Index>(i)] = a.torque_limit_nm;
+      if (i < g.pid.gains.size()) {
+        pid.axis[i] = {g.pid.gains[i].kp, g.pid.gains[i].ki, g.pid.gains[i].kd, g.pid.gains[i].kaw};
+      }
+    }
+    if (c.program.enabled && c.program.group == g.name) {
+      ProgramParams& p = gp.program;
+      p.enabled = true;
+      p.auto_enable = c.program.auto_enable;
+      p.repeat = c.program.repeat;
+      p.move_time_s = c.program.move_time_s;
+      p.dwell_s = c.program.dwell_s;
+      p.waypoint_count = std::min(c.program.waypoints.size(), kMaxWaypoints);
+      for (std::size_t w = 0; w < p.waypoint_count; ++w) {
+        for (std::size_t i = 0; i < c.program.waypoints[w].size() && i < drivers::kMaxAxes; ++i) {
+          p.waypoints[w][i] = c.program.waypoints[w][i];
+        }
+      }
+    }
+    auto model = group_model(c, g);
+    if (g.law != "pid") throw std::runtime_error("group '" + g.name + "': law '" + g.law + "' is not available");
+    auto law = std::make_unique<control::PidController>(gp.dof, pid, model.get());
+    groups.push_back(std::make_unique<AxisGroup>(gp, std::move(model), std::move(law)));
+  }
+
+  auto cycle = std::make_unique<MotionCycle>(std::move(buses), std::move(groups));
+  for (std::size_t gi = 0; gi < c.groups.size(); ++gi) {
+    const auto& g = c.groups[gi];
+    for (std::size_t i = 0; i < g.axes.size(); ++i) {
+      bool bound = false;
+      for (std::size_t bi = 0; bi < c.buses.size() && !bound; ++bi) {
+        const auto& names = c.buses[bi].axes;
+        const auto it = std::find(names.begin(), names.end(), g.axes[i]);
+        if (it == names.end()) continue;
+        const auto slot = static_cast<std::size_t>(it - names.begin());
+        auto& image = cycle->image(bi);
+        cycle->group(gi).bind(i, &image.feedback[slot], &image.command[slot]);
+        bound = true;
+      }
+      if (!bound) throw std::runtime_error("group '" + g.name + "': axis '" + g.axes[i] + "' is on no bus");
+    }
+  }
+  return cycle;
+}
+
+rt::LoopConfig loop_config(const config::Config& c, double duration_s) {
+  rt::LoopConfig l;
+  l.period_ns = c.rt.period_us * rt::kNanosPerMicro;
+  l.shift_ns = c.rt.shift_us * rt::kNanosPerMicro;
+  l.overrun_limit = static_cast<std::uint32_t>(c.rt.overrun_limit);
+  if (duration_s > 0.0) {
+    l.shutdown_after_cycles = static_cast<std::uint64_t>(std::llround(duration_s * 1e9 / static_cast<double>(l.period_ns)));
+  }
+  l.stats_publish_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(100'000'000 / l.period_ns));  // 10 Hz
+  return l;
+}
+
+rt::RtSettings rt_settings(const config::Config& c) {
+  rt::RtSettings s;
+  s.lock_memory = c.rt.lock_memory;
+  s.priority = c.rt.priority;
+  s.cpu = c.rt.cpu;
+  s.stack_prefault_bytes = static_cast<std::size_t>(c.rt.stack_prefault_kib) * 1024;
+  return s;
+}
+
+std::vector<std::string> group_axis_names(const config::Config& c, std::size_t group) {
+  return group < c.groups.size() ? c.groups[group].axes : std::vector<std::string>{};
+}
+
+}  // namespace motion::daemon

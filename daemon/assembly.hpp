@@ -1,0 +1,27 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "daemon/motion_cycle.hpp"
+#include "rt/cycle_loop.hpp"
+#include "rt/rt_setup.hpp"
+
+namespace motion::daemon {
+
+/// Builds the cycle's objects from a validated config: buses with their plants, groups with
+/// their laws, everything bound by index. Set-up only; throws std::runtime_error on what the
+/// config loader cannot know (e.g. an unsupported combination).
+std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& config);
+
+/// The loop's timing from the config; `duration_s` > 0 asks for a clean stop after that long.
+rt::LoopConfig loop_config(const config::Config& config, double duration_s);
+
+rt::RtSettings rt_settings(const config::Config& config);
+
+/// Axis names of a group in group order, for reports.
+std::vector<std::string> group_axis_names(const config::Config& config, std::size_t group);
+
+}  // namespace motion::daemon

@@ -1,0 +1,391 @@
+#include "daemon/axis_group.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace motion::daemon {
+
+using drivers::cia402::DriveState;
+using drivers::cia402::Goal;
+using rt::EventCode;
+using rt::Severity;
+
+AxisGroup::AxisGroup(const GroupParams& params, std::unique_ptr<control::DynamicsModel> model,
+                     std::unique_ptr<control::Controller> law)
+    : params_(params), model_(std::move(model)), law_(std::move(law)) {
+  if (!law_) throw std::invalid_argument("group '" + params_.name + "': no control law");
+  if (law_->dof() != params_.dof) throw std::invalid_argument("group '" + params_.name + "': law and group differ in size");
+  const Eigen::Index n = params_.dof;
+  reference_.resize(n);
+  state_estimate_.resize(n);
+  previous_position_.setZero(n);
+  tau_.setZero(n);
+  torque_limit_.setZero(n);
+  for (Eigen::Index i = 0; i < n; ++i) torque_limit_[i] = params_.limits[i].torque_nm;
+  trajectory_.hold(reference_.position);
+  pending_enable_ = params_.program.enabled && params_.program.auto_enable;
+}
+
+void AxisGroup::bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command) {
+  if (i >= static_cast<std::size_t>(params_.dof)) throw std::out_of_range("group axis index");
+  feedback_[i] = feedback;
+  command_[i] = command;
+}
+
+void AxisGroup::set_state(GroupState next, drivers::EventSink& events) noexcept {
+  if (next == state_) return;
+  events.post(next == GroupState::kFault ? Severity::kWarning : Severity::kInfo, EventCode::kStateChange,
+              -1, static_cast<double>(next), static_cast<double>(state_));
+  state_ = next;
+  state_since_ = now_;
+}
+
+void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcept {
+  moving_ = false;
+  dwelling_ = false;
+  // A stop that ends in a fault must not be softened into a plain stop by a later request.
+  if (state_ == GroupState::kStopping && after_stop_ == GroupState::kFault) after = GroupState::kFault;
+  after_stop_ = after;
+  const bool tracking = state_ == GroupState::kEnabled || state_ == GroupState::kStopping;
+  set_state(tracking ? GroupState::kStopping : after, events);
+}
+
+void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit, drivers::EventSink& events) noexcept {
+  events.post(Severity::kFault, code, axis, value, limit);
+  if (state_ == GroupState::kFault || state_ == GroupState::kFinished) return;
+  if (state_ == GroupState::kShutdown) return;  // already stopping for good
+  start_stop(GroupState::kFault, events);
+}
+
+void AxisGroup::apply(const GroupCommand& c, drivers::EventSink& events) noexcept {
+  switch (c.type) {
+    case GroupCommand::Type::kEnable:
+      if (state_ == GroupState::kDisabled) pending_enable_ = true;
+      break;
+    case GroupCommand::Type::kDisable:
+      pending_enable_ = false;
+      if (state_ == GroupState::kEnabled || state_ == GroupState::kEnabling) start_stop(GroupState::kDisabled, events);
+      break;
+    case GroupCommand::Type::kQuickStop:
+      pending_enable_ = false;
+      events.post(Severity::kInfo, EventCode::kQuickStop, -1);
+      if (state_ == GroupState::kEnabled || state_ == GroupState::kEnabling) start_stop(GroupState::kDisabled, events);
+      break;
+    case GroupCommand::Type::kEStop:
+      pending_enable_ = false;
+      fault_stop(EventCode::kEStop, -1, 0.0, 0.0, events);
+      break;
+    case GroupCommand::Type::kFaultReset:
+      if (state_ == GroupState::kFault) {
+        fault_reset_cycles_ = 3;  // low, high (the rising edge), low
+        drive_faulted_.fill(false);
+        stale_cycles_.fill(0);
+        set_state(GroupState::kDisabled, events);
+      }
+      break;
+    case GroupCommand::Type::kMove:
+      if (state_ == GroupState::kEnabled) {
+        params_.program.enabled = false;  // an operator's move ends the demonstration program
+        plan_move(now_, c.target_rad, c.duration_s);
+      }
+      break;
+    case GroupCommand::Type::kShutdown:
+      pending_enable_ = false;
+      if (state_ == GroupState::kFinished || state_ == GroupState::kShutdown) break;
+      if (state_ == GroupState::kEnabled || state_ == GroupState::kStopping) {
+        after_stop_ = GroupState::kShutdown;
+        moving_ = false;
+        dwelling_ = false;
+        set_state(GroupState::kStopping, events);
+      } else {
+        torque_scale_ = 0.0;
+        set_state(GroupState::kShutdown, events);
+      }
+      break;
+  }
+}
+
+void AxisGroup::read_feedback(const rt::CycleTiming& timing) noexcept {
+  const Eigen::Index n = params_.dof;
+  const double dt = rt::to_seconds(timing.period_ns);
+  const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params_.velocity_filter_hz * dt);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double q = feedback_[i]->position_rad;
+    state_estimate_.position[i] = q;
+    if (have_previous_ && feedback_[i]->fresh) {
+      // Filtered difference: a first-order low-pass on (q_k − q_{k−1}) / T.
+      const double raw = (q - previous_position_[i]) / dt;
+      state_estimate_.velocity[i] += alpha * (raw - state_estimate_.velocity[i]);
+    }
+    previous_position_[i] = q;
+  }
+  have_previous_ = true;
+}
+
+bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
+  (void)timing;
+  bool healthy = true;
+  const bool active = state_ != GroupState::kFault && state_ != GroupState::kFinished;
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    const drivers::AxisFeedback& fb = *feedback_[i];
+    const int axis = static_cast<int>(i);
+    if (!std::isfinite(fb.position_rad) || !std::isfinite(fb.velocity_rad_s) || !std::isfinite(fb.torque_nm)) {
+      healthy = false;
+      if (active) fault_stop(EventCode::kNonFinite, axis, 0.0, 0.0, events);
+      continue;
+    }
+    stale_cycles_[i] = fb.fresh ? 0 : stale_cycles_[i] + 1;
+    if (stale_cycles_[i] == params_.stale_limit_cycles && active) {
+      fault_stop(EventCode::kFeedbackStale, axis, stale_cycles_[i], params_.stale_limit_cycles, events);
+    }
+    const DriveState ds = drivers::cia402::decode_state(fb.statusword);
+    const bool faulted = ds == DriveState::kFault || ds == DriveState::kFaultReactionActive;
+    if (faulted && !drive_faulted_[i] && fault_reset_cycles_ == 0) {
+      drive_faulted_[i] = true;
+      if (active) fault_stop(EventCode::kDriveFault, axis, fb.statusword, fb.error_code, events);
+      else events.post(Severity::kFault, EventCode::kDriveFault, axis, fb.statusword, fb.error_code);
+    }
+    if (active && (state_ == GroupState::kEnabled || state_ == GroupState::kStopping)) {
+      const AxisLimits& lim = params_.limits[i];
+      if (fb.position_rad < lim.position_min_rad || fb.position_rad > lim.position_max_rad) {
+        fault_stop(EventCode::kPositionLimit, axis, fb.position_rad,
+                   fb.position_rad < lim.position_min_rad ? lim.position_min_rad : lim.position_max_rad, events);
+      }
+      const double err = std::abs(reference_.position[i] - fb.position_rad);
+      if (err > lim.following_error_rad && !(state_ == GroupState::kStopping && after_stop_ == GroupState::kFault)) {
+        fault_stop(EventCode::kFollowingError, axis, err, lim.following_error_rad, events);
+      }
+    }
+  }
+  if (bus_fault && active) healthy = false;
+  return healthy;
+}
+
+void AxisGroup::plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target,
+                          double duration_s) noexcept {
+  const Eigen::Index n = params_.dof;
+  control::JointVector goal(n), vmax(n), amax(n), jmax(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    goal[i] = std::clamp(target[i], params_.limits[i].position_min_rad, params_.limits[i].position_max_rad);
+    vmax[i] = params_.limits[i].velocity_rad_s;
+    amax[i] = params_.limits[i].acceleration_rad_s2;
+    jmax[i] = params_.limits[i].jerk_rad_s3;
+  }
+  const double shortest = control::QuinticTrajectory::minimum_duration(reference_.position, goal, vmax, amax, jmax);
+  trajectory_.plan(reference_.position, goal, std::max({duration_s, shortest, 1e-3}));
+  segment_start_ = start;
+  moving_ = true;
+  dwelling_ = false;
+}
+
+void AxisGroup::step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+  const ProgramParams& p = params_.program;
+  if (moving_) {
+    if (rt::to_seconds(timing.t_k - segment_start_) >= trajectory_.duration()) {
+      moving_ = false;
+      events.post(Severity::kInfo, EventCode::kMotionDone, -1, static_cast<double>(next_waypoint_));
+      if (p.enabled) {
+        dwelling_ = true;
+        dwell_end_ = timing.t_k + rt::from_seconds(p.dwell_s);
+      }
+    }
+    return;
+  }
+  if (!p.enabled || p.waypoint_count == 0) return;
+  if (dwelling_ && timing.t_k < dwell_end_) return;
+  dwelling_ = false;
+  if (next_waypoint_ >= p.waypoint_count) {
+    if (!p.repeat) return;
+    next_waypoint_ = 0;
+  }
+  plan_move(timing.t_k, p.waypoints[next_waypoint_], p.move_time_s);
+  ++next_waypoint_;
+}
+
+bool AxisGroup::ramp_to_standstill(double dt) noexcept {
+  bool still = true;
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    double& v = reference_.velocity[i];
+    const double dv = params_.limits[i].acceleration_rad_s2 * dt;
+    const double v_next = std::abs(v) <= dv ? 0.0 : v - std::copysign(dv, v);
+    reference_.acceleration[i] = (v_next - v) / dt;
+    reference_.position[i] += 0.5 * (v + v_next) * dt;
+    v = v_next;
+    still = still && v == 0.0;
+  }
+  return still;
+}
+
+void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+  const double dt = rt::to_seconds(timing.period_ns);
+  switch (state_) {
+    case GroupState::kEnabled:
+      step_program(timing, events);
+      if (moving_) {
+        trajectory_.sample(rt::to_seconds(timing.t_k - segment_start_), reference_);
+      } else {
+        reference_.velocity.setZero();
+        reference_.acceleration.setZero();
+      }
+      break;
+    case GroupState::kStopping:
+      if (ramp_to_standstill(dt)) {
+        if (after_stop_ == GroupState::kShutdown) {
+          torque_scale_ = 1.0;
+        }
+        set_state(after_stop_, events);
+      }
+      break;
+    case GroupState::kShutdown:
+      reference_.velocity.setZero();
+      reference_.acceleration.setZero();
+      break;
+    default:
+      // Not tracking: the reference follows the measurement so that enabling is bumpless.
+      reference_.position = state_estimate_.position;
+      reference_.velocity.setZero();
+      reference_.acceleration.setZero();
+      break;
+  }
+}
+
+void AxisGroup::compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+  const bool controlling = state_ == GroupState::kEnabled || state_ == GroupState::kStopping ||
+                           (state_ == GroupState::kShutdown && torque_scale_ > 0.0);
+  if (!controlling) {
+    tau_.setZero();
+    return;
+  }
+  const control::LawStatus status = law_->update(reference_, state_estimate_, rt::to_seconds(timing.period_ns), tau_);
+  if (status == control::LawStatus::kNonFinite || !tau_.allFinite()) {
+    tau_.setZero();
+    fault_stop(EventCode::kNonFinite, -1, 0.0, 0.0, events);
+    return;
+  }
+  control::clip_torque(tau_, torque_limit_);  // the law clips too; this is the group's own guard
+  if (state_ == GroupState::kShutdown) {
+    tau_ *= torque_scale_;
+    const double step = rt::to_seconds(timing.period_ns) / std::max(params_.shutdown_torque_ramp_s, 1e-6);
+    torque_scale_ = std::max(0.0, torque_scale_ - step);
+  }
+}
+
+bool AxisGroup::all_axes_in(DriveState s) const noexcept {
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    if (drivers::cia402::decode_state(feedback_[i]->statusword) != s) return false;
+  }
+  return true;
+}
+
+void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
+  (void)timing;
+  Goal goal = Goal::kDisabled;
+  switch (state_) {
+    case GroupState::kEnabling:
+    case GroupState::kEnabled:
+    case GroupState::kStopping:
+      goal = Goal::kEnabled;
+      break;
+    case GroupState::kShutdown:
+      goal = torque_scale_ > 0.0 ? Goal::kEnabled : Goal::kDisabled;
+      break;
+    default:
+      goal = Goal::kDisabled;
+      break;
+  }
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    drivers::AxisCommand& cmd = *command_[i];
+    const DriveState ds = drivers::cia402::decode_state(feedback_[i]->statusword);
+    std::uint16_t cw = drivers::cia402::next_controlword(ds, goal);
+    if (fault_reset_cycles_ > 0 && ds == DriveState::kFault) {
+      cw = fault_reset_cycles_ == 2 ? drivers::cia402::controlword::kFaultReset : drivers::cia402::controlword::kDisableVoltage;
+    }
+    cmd.controlword = cw;
+    cmd.mode = drivers::OperatingMode::kCyclicSyncTorque;
+    cmd.target_torque_nm = ds == DriveState::kOperationEnabled ? tau_[i] : 0.0;
+    cmd.target_position_rad = reference_.position[i];
+    cmd.target_velocity_rad_s = reference_.velocity[i];
+  }
+  if (fault_reset_cycles_ > 0) --fault_reset_cycles_;
+}
+
+void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
+  now_ = timing.t_k;
+  read_feedback(timing);
+  check_safety(timing, bus_fault, events);
+  if (bus_fault && state_ != GroupState::kFault && state_ != GroupState::kFinished && state_ != GroupState::kShutdown) {
+    start_stop(GroupState::kFault, events);
+  }
+  if (timing.overrun_limit_reached) {
+    fault_stop(EventCode::kOverrunLimit, -1, timing.consecutive_overruns, 0.0, events);
+  }
+
+  switch (state_) {
+    case GroupState::kDisabled:
+      if (pending_enable_ && fault_reset_cycles_ == 0) {
+        pending_enable_ = false;
+        set_state(GroupState::kEnabling, events);
+      }
+      break;
+    case GroupState::kEnabling:
+      if (all_axes_in(DriveState::kOperationEnabled)) {
+        reference_.position = state_estimate_.position;
+        reference_.velocity.setZero();
+        reference_.acceleration.setZero();
+        trajectory_.hold(reference_.position);
+        law_->reset(state_estimate_);
+        set_state(GroupState::kEnabled, events);
+      } else if (timing.t_k - state_since_ > params_.enable_timeout_ns) {
+        fault_stop(EventCode::kDriveFault, -1, 0.0, 0.0, events);
+      }
+      break;
+    case GroupState::kShutdown:
+      if (torque_scale_ <= 0.0 &&
+          (all_axes_in(DriveState::kSwitchOnDisabled) || timing.t_k - state_since_ > params_.disable_timeout_ns)) {
+        set_state(GroupState::kFinished, events);
+      }
+      break;
+    default:
+      break;
+  }
+
+  update_reference(timing, events);
+  if (state_ == GroupState::kEnabled) {
+    for (Eigen::Index i = 0; i < params_.dof; ++i) {
+      const double e = reference_.position[i] - state_estimate_.position[i];
+      error_sq_sum_[i] += e * e;
+      max_following_error_ = std::max(max_following_error_, std::abs(e));
+    }
+    ++tracked_cycles_;
+  }
+  compute_torque(timing, events);
+  write_commands(timing);
+}
+
+void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const noexcept {
+  s.cycle = timing.cycle;
+  s.t_k = timing.t_k;
+  s.wake_latency_ns = timing.actual_wake - timing.planned_wake;
+  s.group = params_.index;
+  s.state = state_;
+  s.axis_count = static_cast<std::uint8_t>(params_.dof);
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    s.position_rad[i] = state_estimate_.position[i];
+    s.velocity_rad_s[i] = state_estimate_.velocity[i];
+    s.torque_nm[i] = command_[i]->target_torque_nm;
+    s.reference_rad[i] = reference_.position[i];
+    s.reference_velocity_rad_s[i] = reference_.velocity[i];
+    s.following_error_rad[i] = reference_.position[i] - state_estimate_.position[i];
+    s.statusword[i] = feedback_[i]->statusword;
+    s.mode[i] = command_[i]->mode;
+  }
+}
+
+double AxisGroup::rms_error(std::size_t axis) const noexcept {
+  if (tracked_cycles_ == 0 || axis >= static_cast<std::size_t>(params_.dof)) return 0.0;
+  return std::sqrt(error_sq_sum_[axis] / static_cast<double>(tracked_cycles_));
+}
+
+}  // namespace motion::daemon

@@ -1,0 +1,137 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "control/laws/controller.hpp"
+#include "control/models/dynamics_model.hpp"
+#include "control/trajectory/quintic.hpp"
+#include "daemon/cycle_sample.hpp"
+#include "daemon/group_command.hpp"
+#include "drivers/bus.hpp"
+#include "drivers/cia402/drive_state.hpp"
+#include "rt/cycle_loop.hpp"
+
+namespace motion::daemon {
+
+struct AxisLimits {
+  double position_min_rad = -1e9;
+  double position_max_rad = 1e9;
+  double velocity_rad_s = 1.0;
+  double acceleration_rad_s2 = 1.0;  ///< also the quick-stop deceleration
+  double jerk_rad_s3 = 10.0;
+  double torque_nm = 1.0;
+  double following_error_rad = 0.1;
+};
+
+inline constexpr std::size_t kMaxWaypoints = 16;
+
+/// The demonstration program: move through waypoints with a dwell at each, optionally forever.
+struct ProgramParams {
+  bool enabled = false;
+  bool auto_enable = false;
+  bool repeat = false;
+  std::size_t waypoint_count = 0;
+  std::array<std::array<double, drivers::kMaxAxes>, kMaxWaypoints> waypoints{};
+  double move_time_s = 1.0;
+  double dwell_s = 0.0;
+};
+
+/// Everything a group needs in the cycle, fixed before activation.
+struct GroupParams {
+  std::string name;  ///< for logs only, never read in the cycle
+  std::uint8_t index = 0;
+  Eigen::Index dof = 0;
+  std::array<AxisLimits, drivers::kMaxAxes> limits{};
+  double velocity_filter_hz = 150.0;
+  rt::Nanos enable_timeout_ns = rt::kNanosPerSecond;
+  std::uint32_t stale_limit_cycles = 3;      ///< feedback not fresh this many cycles → fault
+  double shutdown_torque_ramp_s = 0.1;       ///< clean exit: torque ramps to zero over this
+  rt::Nanos disable_timeout_ns = 200 * rt::kNanosPerMilli;
+  ProgramParams program;
+};
+
+/// One axis group inside the cycle: its CiA 402 sequencing, safety checks, trajectory,
+/// control law and limits. Owned by the RT thread after activation; every method below that is
+/// called from the cycle is RT-safe.
+class AxisGroup {
+ public:
+  /// `model` is the law's own model of the machine (may be null); the group keeps it alive.
+  AxisGroup(const GroupParams& params, std::unique_ptr<control::DynamicsModel> model,
+            std::unique_ptr<control::Controller> law);
+
+  /// Wires group axis `i` to its slots in a bus's process image. Set-up only.
+  void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
+
+  /// Applies a command from the command ring. RT-safe.
+  void apply(const GroupCommand& command, drivers::EventSink& events) noexcept;
+
+  /// One cycle, after the buses' receive and before their transmit. `bus_fault` is true when
+  /// any bus this group uses reported a fault this cycle. RT-safe.
+  void cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
+
+  /// Starts a group stop for a fault found outside the group (overrun limit). RT-safe.
+  void fault_stop(rt::EventCode code, int axis, double value, double limit, drivers::EventSink& events) noexcept;
+
+  void fill_sample(const rt::CycleTiming& timing, CycleSample& sample) const noexcept;
+
+  GroupState state() const noexcept { return state_; }
+  bool finished() const noexcept { return state_ == GroupState::kFinished; }
+  const GroupParams& params() const noexcept { return params_; }
+
+  /// RMS of (reference − position) over the enabled cycles, per axis (rad). Read after the run.
+  double rms_error(std::size_t axis) const noexcept;
+  /// Largest |reference − position| seen while tracking (rad), any axis.
+  double max_following_error() const noexcept { return max_following_error_; }
+
+ private:
+  void set_state(GroupState next, drivers::EventSink& events) noexcept;
+  void start_stop(GroupState after, drivers::EventSink& events) noexcept;
+  void read_feedback(const rt::CycleTiming& timing) noexcept;
+  bool check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
+  void update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  void plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target,
+                 double duration_s) noexcept;
+  void step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  bool ramp_to_standstill(double dt_s) noexcept;
+  void compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  void write_commands(const rt::CycleTiming& timing) noexcept;
+  bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
+
+  GroupParams params_;
+  std::unique_ptr<control::DynamicsModel> model_;
+  std::unique_ptr<control::Controller> law_;
+  std::array<const drivers::AxisFeedback*, drivers::kMaxAxes> feedback_{};
+  std::array<drivers::AxisCommand*, drivers::kMaxAxes> command_{};
+
+  GroupState state_ = GroupState::kDisabled;
+  GroupState after_stop_ = GroupState::kDisabled;  ///< where a stop ramp ends
+  rt::Nanos state_since_ = 0;
+  rt::Nanos now_ = 0;
+  bool pending_enable_ = false;
+  int fault_reset_cycles_ = 0;
+  double torque_scale_ = 1.0;
+  bool moving_ = false;
+  bool dwelling_ = false;
+  std::size_t next_waypoint_ = 0;
+  rt::Nanos segment_start_ = 0;
+  rt::Nanos dwell_end_ = 0;
+
+  control::QuinticTrajectory trajectory_;
+  control::JointReference reference_;
+  control::JointState state_estimate_;
+  control::JointVector previous_position_;
+  control::JointVector tau_;
+  control::JointVector torque_limit_;
+  bool have_previous_ = false;
+
+  std::array<std::uint32_t, drivers::kMaxAxes> stale_cycles_{};
+  std::array<bool, drivers::kMaxAxes> drive_faulted_{};
+  std::array<double, drivers::kMaxAxes> error_sq_sum_{};
+  std::uint64_t tracked_cycles_ = 0;
+  double max_following_error_ = 0.0;
+};
+
+}  // namespace motion::daemon

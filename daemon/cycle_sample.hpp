@@ -1,0 +1,42 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "drivers/process_image.hpp"
+#include "rt/time.hpp"
+
+namespace motion::daemon {
+
+/// The state of the group at the end of its cycle; one per cycle crosses the state ring to
+/// the non-RT side (telemetry, recorder, summary). A plain value.
+enum class GroupState : std::uint8_t {
+  kDisabled = 0,
+  kEnabling = 1,
+  kEnabled = 2,
+  kStopping = 3,   ///< controlled stop: ramping down with the quick-stop deceleration
+  kFault = 4,      ///< stopped after a fault; waits for an explicit fault reset
+  kShutdown = 5,   ///< clean exit: stop, ramp torque to zero, disable
+  kFinished = 6,   ///< shutdown done; the loop ends
+};
+
+const char* group_state_name(GroupState state) noexcept;
+
+struct CycleSample {
+  std::uint64_t cycle = 0;
+  rt::Nanos t_k = 0;
+  rt::Nanos wake_latency_ns = 0;
+  std::uint8_t group = 0;
+  GroupState state = GroupState::kDisabled;
+  std::uint8_t axis_count = 0;
+  std::array<double, drivers::kMaxAxes> position_rad{};
+  std::array<double, drivers::kMaxAxes> velocity_rad_s{};   ///< the estimate the law used
+  std::array<double, drivers::kMaxAxes> torque_nm{};        ///< commanded (after limits)
+  std::array<double, drivers::kMaxAxes> reference_rad{};
+  std::array<double, drivers::kMaxAxes> reference_velocity_rad_s{};
+  std::array<double, drivers::kMaxAxes> following_error_rad{};
+  std::array<std::uint16_t, drivers::kMaxAxes> statusword{};
+  std::array<drivers::OperatingMode, drivers::kMaxAxes> mode{};
+};
+
+}  // namespace motion::daemon

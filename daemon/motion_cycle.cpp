@@ -1,0 +1,63 @@
+#include "daemon/motion_cycle.hpp"
+
+namespace motion::daemon {
+
+MotionCycle::MotionCycle(std::vector<std::unique_ptr<drivers::Bus>> buses, std::vector<std::unique_ptr<AxisGroup>> groups)
+    : buses_(std::move(buses)),
+      images_(buses_.size()),
+      groups_(std::move(groups)),
+      commands_(std::make_unique<CommandQueue>()),
+      samples_(std::make_unique<SampleQueue>()) {
+  for (std::size_t i = 0; i < buses_.size(); ++i) images_[i].axis_count = buses_[i]->axis_count();
+}
+
+void MotionCycle::activate() {
+  for (auto& bus : buses_) bus->activate();
+}
+
+void MotionCycle::deactivate() noexcept {
+  for (auto& bus : buses_) bus->deactivate();
+}
+
+bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phases) noexcept {
+  events_.begin_cycle(timing.cycle, timing.t_k);
+  if (timing.consecutive_overruns > 0) {
+    events_.post(rt::Severity::kWarning, rt::EventCode::kOverrun, -1, timing.consecutive_overruns);
+  }
+
+  const rt::Nanos t0 = rt::monotonic_now();
+  bool bus_fault = false;
+  for (std::size_t i = 0; i < buses_.size(); ++i) {
+    bus_fault = buses_[i]->receive(timing.t_k, images_[i], events_) == drivers::BusStatus::kFault || bus_fault;
+  }
+  const rt::Nanos t1 = rt::monotonic_now();
+
+  if (timing.shutdown_requested && !shutdown_sent_) {
+    shutdown_sent_ = true;
+    for (auto& g : groups_) g->apply(GroupCommand{GroupCommand::Type::kShutdown, g->params().index, 0, {}, 0.0}, events_);
+  }
+  GroupCommand command;
+  for (std::size_t n = 0; n < kMaxCommandsPerCycle && commands_->try_pop(command); ++n) {
+    if (command.group < groups_.size()) groups_[command.group]->apply(command, events_);
+  }
+  bool all_finished = true;
+  for (auto& g : groups_) {
+    g->cycle(timing, bus_fault, events_);
+    all_finished = all_finished && g->finished();
+  }
+  const rt::Nanos t2 = rt::monotonic_now();
+
+  for (std::size_t i = 0; i < buses_.size(); ++i) buses_[i]->transmit(timing.t_k, images_[i], events_);
+  const rt::Nanos t3 = rt::monotonic_now();
+
+  for (auto& g : groups_) {
+    g->fill_sample(timing, sample_);
+    samples_->try_push(sample_);  // a full ring drops and counts; the cycle never waits
+  }
+  phases.ns[static_cast<std::size_t>(rt::Phase::kReceive)] = t1 - t0;
+  phases.ns[static_cast<std::size_t>(rt::Phase::kControl)] = t2 - t1;
+  phases.ns[static_cast<std::size_t>(rt::Phase::kTransmit)] = t3 - t2;
+  return !all_finished;
+}
+
+}  // namespace motion::daemon

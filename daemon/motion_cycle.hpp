@@ -1,0 +1,56 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "daemon/axis_group.hpp"
+#include "daemon/cycle_sample.hpp"
+#include "daemon/event_queue.hpp"
+#include "daemon/group_command.hpp"
+#include "drivers/bus.hpp"
+#include "rt/cycle_loop.hpp"
+#include "rt/spsc_queue.hpp"
+
+namespace motion::daemon {
+
+using CommandQueue = rt::SpscQueue<GroupCommand, 64>;
+using SampleQueue = rt::SpscQueue<CycleSample, 4096>;
+
+/// The work of one cycle (DESIGN.md): receive from every bus, drain commands, run every group
+/// (safety, trajectory at t_k, law, limits), transmit to every bus, push one sample per group.
+/// Everything is built and bound before activation; `run_cycle` only walks fixed arrays.
+class MotionCycle final : public rt::CycleTask {
+ public:
+  static constexpr std::size_t kMaxCommandsPerCycle = 16;
+
+  MotionCycle(std::vector<std::unique_ptr<drivers::Bus>> buses, std::vector<std::unique_ptr<AxisGroup>> groups);
+
+  /// Set-up: opens every bus (throws if one cannot start, before anything is enabled).
+  void activate();
+  void deactivate() noexcept;
+
+  bool run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phases) noexcept override;
+
+  drivers::ProcessImage& image(std::size_t bus) noexcept { return images_[bus]; }
+  std::size_t bus_count() const noexcept { return buses_.size(); }
+  drivers::Bus& bus(std::size_t i) noexcept { return *buses_[i]; }
+  std::size_t group_count() const noexcept { return groups_.size(); }
+  AxisGroup& group(std::size_t i) noexcept { return *groups_[i]; }
+  const AxisGroup& group(std::size_t i) const noexcept { return *groups_[i]; }
+
+  EventQueue& events() noexcept { return events_; }
+  CommandQueue& commands() noexcept { return *commands_; }
+  SampleQueue& samples() noexcept { return *samples_; }
+
+ private:
+  std::vector<std::unique_ptr<drivers::Bus>> buses_;
+  std::vector<drivers::ProcessImage> images_;
+  std::vector<std::unique_ptr<AxisGroup>> groups_;
+  EventQueue events_;
+  std::unique_ptr<CommandQueue> commands_;
+  std::unique_ptr<SampleQueue> samples_;
+  bool shutdown_sent_ = false;
+  CycleSample sample_;
+};
+
+}  // namespace motion::daemon

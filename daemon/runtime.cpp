@@ -1,0 +1,149 @@
+#include "daemon/runtime.hpp"
+
+#include <signal.h>
+
+#include <atomic>
+#include <ctime>
+#include <fstream>
+#include <future>
+#include <memory>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "daemon/assembly.hpp"
+#include "daemon/summary.hpp"
+#include "daemon/supervisor.hpp"
+#include "rt/clock.hpp"
+#include "rt/cycle_loop.hpp"
+#include "rt/rt_setup.hpp"
+
+namespace motion::daemon {
+namespace {
+
+void log_report(const rt::RtReport& report) {
+  for (const auto& step : report.steps) {
+    if (step.ok) spdlog::info("rt: {}: {}", step.name, step.detail);
+    else spdlog::warn("rt: {} refused: {}", step.name, step.detail);
+  }
+}
+
+sigset_t stop_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
+RunSummary collect(const config::Config& config, const rt::CycleLoop& loop, MotionCycle& cycle, const Supervisor& sup) {
+  RunSummary s;
+  s.period_ns = loop.config().period_ns;
+  s.stats = rt::summarize(loop.stats());
+  for (std::size_t g = 0; g < cycle.group_count(); ++g) {
+    const auto names = group_axis_names(config, g);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      s.axes.push_back({names[i], config.groups[g].name, cycle.group(g).rms_error(i)});
+    }
+    s.max_following_error_rad = std::max(s.max_following_error_rad, cycle.group(g).max_following_error());
+  }
+  s.samples_dropped = cycle.samples().dropped();
+  s.events_dropped = cycle.events().dropped();
+  s.faults = sup.faults_logged();
+  return s;
+}
+
+}  // namespace
+
+int run_daemon(const config::Config& config, const RunOptions& options) {
+  // Block the stop signals in every thread; the main thread takes them with sigtimedwait.
+  const sigset_t signals = stop_signals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  const rt::RtSettings settings = rt_settings(config);
+  const rt::RtReport process_report = rt::prepare_process(settings);
+  log_report(process_report);
+  if (config.rt.enforce && !process_report.all_ok()) {
+    spdlog::critical("rt.enforce is on and RT set-up failed: {}", process_report.failures());
+    return 1;
+  }
+
+  std::unique_ptr<MotionCycle> cycle;
+  try {
+    cycle = build_motion_cycle(config);
+    cycle->activate();
+  } catch (const std::exception& e) {
+    spdlog::critical("start-up failed: {}", e.what());
+    return 1;
+  }
+
+  std::unique_ptr<rt::Clock> clock;
+  if (config.clock == "sim") clock = std::make_unique<rt::SimClock>();
+  else clock = std::make_unique<rt::MonotonicClock>();
+  rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), *cycle);
+
+  std::vector<std::string> group_names;
+  for (const auto& g : config.groups) group_names.push_back(g.name);
+  Supervisor supervisor(loop, *cycle, group_names, config.log.status_interval_s);
+
+  // The RT thread sets itself up, reports, then waits for the go (or the order to give up).
+  std::promise<rt::RtReport> report_promise;
+  auto report_future = report_promise.get_future();
+  std::atomic<int> go{0};  // 0 wait, 1 run, -1 abandon; relaxed would do, acquire/release documents the handoff
+  std::thread rt_thread([&] {
+    report_promise.set_value(rt::prepare_current_thread(settings));
+    while (go.load(std::memory_order_acquire) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (go.load(std::memory_order_acquire) == 1) loop.run();
+  });
+  const rt::RtReport thread_report = report_future.get();
+  log_report(thread_report);
+  if (config.rt.enforce && !thread_report.all_ok()) {
+    spdlog::critical("rt.enforce is on and RT set-up failed: {}", thread_report.failures());
+    go.store(-1, std::memory_order_release);
+    rt_thread.join();
+    cycle->deactivate();
+    return 1;
+  }
+
+  spdlog::info("motiond running: {} Hz, {} bus(es), {} group(s), clock {}{}", 1e9 / static_cast<double>(loop.config().period_ns),
+               cycle->bus_count(), cycle->group_count(), config.clock,
+               options.duration_s > 0 ? fmt::format(", for {} s", options.duration_s) : std::string{});
+  go.store(1, std::memory_order_release);
+
+  // The supervisor's tick doubles as the signal wait: 10 ms is fast enough to keep the rings
+  // drained at 1 kHz (4096 samples = 4 s of slack).
+  int signals_seen = 0;
+  while (true) {
+    timespec tick{0, 10'000'000};
+    const int sig = sigtimedwait(&signals, nullptr, &tick);
+    if (sig == SIGINT || sig == SIGTERM) {
+      ++signals_seen;
+      if (signals_seen == 1) {
+        spdlog::info("{}: stopping: ramping down and disabling", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        loop.request_shutdown();
+      } else {
+        spdlog::warn("second signal: stopping now");
+        loop.request_stop();
+      }
+    }
+    supervisor.poll();
+    if (loop.finished()) break;
+  }
+  rt_thread.join();
+  supervisor.poll();
+  cycle->deactivate();
+
+  const RunSummary summary = collect(config, loop, *cycle, supervisor);
+  spdlog::info("summary\n{}", format_summary(summary));
+  if (!options.stats_json.empty()) {
+    std::ofstream out(options.stats_json);
+    out << summary_json(summary).dump(2) << '\n';
+    if (!out) {
+      spdlog::error("cannot write {}", options.stats_json);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace motion::daemon

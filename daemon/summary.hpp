@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rt/cycle_stats.hpp"
+
+namespace motion::daemon {
+
+struct AxisSummary {
+  std::string name;
+  std::string group;
+  double rms_error_rad = 0.0;
+};
+
+/// What a run did, for the exit report and --stats-json.
+struct RunSummary {
+  rt::Nanos period_ns = 0;
+  rt::StatsSummary stats;
+  std::vector<AxisSummary> axes;
+  std::uint64_t samples_dropped = 0;
+  std::uint64_t events_dropped = 0;
+  std::uint64_t faults = 0;
+  double max_following_error_rad = 0.0;
+};
+
+/// Multi-line human summary (µs figures).
+std::string format_summary(const RunSummary& s);
+/// The JSON document: cycles, overruns, period_ns, wake_latency_ns{p50,p99,max},
+/// compute_ns{p50,p99,max}, phases_ns, axes[{name, rms_error_rad}], drops.
+nlohmann::json summary_json(const RunSummary& s);
+
+}  // namespace motion::daemon

@@ -1,0 +1,69 @@
+#include "daemon/supervisor.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "rt/clock.hpp"
+
+namespace motion::daemon {
+
+Supervisor::Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std::string> group_names,
+                       double status_interval_s)
+    : loop_(loop),
+      cycle_(cycle),
+      group_names_(std::move(group_names)),
+      status_interval_ns_(rt::from_seconds(status_interval_s)),
+      latest_(cycle.group_count()) {
+  next_status_ = rt::monotonic_now() + status_interval_ns_;
+}
+
+void Supervisor::log_event(const rt::Event& e) const {
+  const char* name = rt::event_name(e.code);
+  if (e.code == rt::EventCode::kStateChange) {
+    spdlog::info("[cycle {}] group state {} -> {}", e.cycle, group_state_name(static_cast<GroupState>(std::lround(e.limit))),
+                 group_state_name(static_cast<GroupState>(std::lround(e.value))));
+    return;
+  }
+  std::string raw;
+  for (std::size_t i = 0; i < e.raw_len; ++i) raw += fmt::format("{:02X}", e.raw[i]);
+  const auto level = e.severity == rt::Severity::kFault     ? spdlog::level::err
+                     : e.severity == rt::Severity::kWarning ? spdlog::level::warn
+                                                            : spdlog::level::info;
+  spdlog::log(level, "[cycle {}] #{} {} {} axis {} value {:.6g} limit {:.6g}{}{}", e.cycle, e.sequence,
+              rt::severity_name(e.severity), name, e.axis, e.value, e.limit, raw.empty() ? "" : " raw ", raw);
+}
+
+void Supervisor::log_status() {
+  const char* state = latest_.empty() ? "none" : group_state_name(latest_.front().state);
+  spdlog::info("cycles {} | wake p99 {:.1f} us max {:.1f} us | compute p99 {:.1f} us | overruns {} | state {} | "
+               "max following error {:.2e} rad",
+               stats_.cycles, static_cast<double>(stats_.wake_p99) / 1e3, static_cast<double>(stats_.wake_max) / 1e3,
+               static_cast<double>(stats_.compute_p99) / 1e3, stats_.overruns, state, max_error_since_status_);
+  max_error_since_status_ = 0.0;
+}
+
+void Supervisor::poll() {
+  rt::Event e;
+  while (cycle_.events().pop(e)) {
+    if (e.severity == rt::Severity::kFault) ++faults_;
+    log_event(e);
+    if (on_event) on_event(e);
+  }
+  CycleSample s;
+  while (cycle_.samples().try_pop(s)) {
+    ++samples_;
+    for (std::size_t i = 0; i < s.axis_count; ++i) {
+      max_error_since_status_ = std::max(max_error_since_status_, std::abs(s.following_error_rad[i]));
+    }
+    if (s.group < latest_.size()) latest_[s.group] = s;
+    if (on_sample) on_sample(s);
+  }
+  loop_.read_summary(stats_);
+  if (status_interval_ns_ > 0 && rt::monotonic_now() >= next_status_) {
+    next_status_ += status_interval_ns_;
+    log_status();
+  }
+}
+
+}  // namespace motion::daemon

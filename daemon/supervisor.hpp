@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "daemon/motion_cycle.hpp"
+#include "rt/cycle_loop.hpp"
+
+namespace motion::daemon {
+
+/// The non-RT side of the loop: drains the event and sample rings, logs events and a periodic
+/// status line, keeps the latest sample of each group. Runs on the main thread; never blocks
+/// the RT thread (the rings drop when it falls behind, and the drops are counted).
+class Supervisor {
+ public:
+  Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std::string> group_names, double status_interval_s);
+
+  /// Drains what is waiting and logs; call every few milliseconds.
+  void poll();
+
+  /// Optional consumers (telemetry); called on the supervisor's thread.
+  std::function<void(const rt::Event&)> on_event;
+  std::function<void(const CycleSample&)> on_sample;
+
+  std::uint64_t faults_logged() const noexcept { return faults_; }
+  std::uint64_t samples_received() const noexcept { return samples_; }
+  const rt::StatsSummary& latest_stats() const noexcept { return stats_; }
+
+ private:
+  void log_event(const rt::Event& e) const;
+  void log_status();
+
+  rt::CycleLoop& loop_;
+  MotionCycle& cycle_;
+  std::vector<std::string> group_names_;
+  rt::Nanos status_interval_ns_;
+  rt::Nanos next_status_ = 0;
+  std::uint64_t faults_ = 0;
+  std::uint64_t samples_ = 0;
+  rt::StatsSummary stats_;
+  std::vector<CycleSample> latest_;
+  double max_error_since_status_ = 0.0;
+};
+
+}  // namespace motion::daemon

@@ -1,0 +1,156 @@
+// The loop on simulated time: the distributed-clock grid, overrun detection and the K-in-a-row
+// policy, clean shutdown. Time is injected through SimClock, so the checks are exact.
+#include <gtest/gtest.h>
+
+#include <thread>
+#include <vector>
+
+#include "rt/cycle_loop.hpp"
+
+namespace motion::rt {
+namespace {
+
+class RecordingTask final : public CycleTask {
+ public:
+  explicit RecordingTask(SimClock& clock) : clock_(clock) {}
+  bool run_cycle(const CycleTiming& t, PhaseTimes&) noexcept override {
+    timings.push_back(t);
+    if (delay_at_ && t.cycle >= first_delay_ && t.cycle < first_delay_ + delays_) clock_.advance(delay_);
+    if (t.overrun_limit_reached) ++limit_reports;
+    if (t.shutdown_requested) return ++shutdown_cycles < 5;  // ramps down over 5 cycles
+    return t.cycle + 1 < max_cycles;
+  }
+  void delay(std::uint64_t first, std::uint64_t count, Nanos by) {
+    delay_at_ = true;
+    first_delay_ = first;
+    delays_ = count;
+    delay_ = by;
+  }
+  std::vector<CycleTiming> timings;
+  std::uint64_t max_cycles = 1000;
+  int limit_reports = 0;
+  int shutdown_cycles = 0;
+
+ private:
+  SimClock& clock_;
+  bool delay_at_ = false;
+  std::uint64_t first_delay_ = 0, delays_ = 0;
+  Nanos delay_ = 0;
+};
+
+TEST(CycleLoop, NominalTimesLieOnTheGrid) {
+  SimClock clock(123'456);
+  RecordingTask task(clock);
+  task.timings.reserve(2000);
+  LoopConfig cfg;
+  cfg.period_ns = 125'000;  // 8 kHz
+  cfg.shift_ns = 20'000;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  ASSERT_EQ(task.timings.size(), 1000u);
+  const Nanos t0 = task.timings.front().t_k;
+  EXPECT_EQ(t0 % cfg.period_ns, 0);
+  EXPECT_GT(t0, 123'456);
+  for (std::size_t k = 0; k < task.timings.size(); ++k) {
+    const auto& t = task.timings[k];
+    EXPECT_EQ(t.cycle, k);
+    EXPECT_EQ(t.t_k, t0 + static_cast<Nanos>(k) * cfg.period_ns);
+    EXPECT_EQ(t.planned_wake, t.t_k - cfg.shift_ns);
+    EXPECT_EQ(t.actual_wake, t.planned_wake);  // simulated time wakes exactly
+  }
+  EXPECT_EQ(loop.stats().overruns, 0u);
+  EXPECT_EQ(loop.stats().cycles, 1000u);
+  EXPECT_TRUE(loop.finished());
+}
+
+TEST(CycleLoop, OneLateCycleIsOneOverrunAndTheGridHolds) {
+  SimClock clock;
+  RecordingTask task(clock);
+  task.timings.reserve(2000);
+  task.delay(100, 1, 250'000);  // cycle 100 takes 2.5 periods
+  LoopConfig cfg;
+  cfg.period_ns = 100'000;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  EXPECT_EQ(loop.stats().overruns, 1u);
+  // It ended 1.5 periods after the next wake: cycle 101's slot is gone and skipped, cycle 102
+  // starts half a period late.
+  EXPECT_EQ(loop.stats().skipped_cycles, 1u);
+  // After the overrun the loop is back on the grid: t_k still = t0 + k·T for the cycles that ran.
+  const Nanos t0 = task.timings.front().t_k;
+  for (const auto& t : task.timings) EXPECT_EQ((t.t_k - t0) % cfg.period_ns, 0);
+  EXPECT_EQ(task.timings[101].cycle, 102u);
+  EXPECT_EQ(task.timings[101].actual_wake - task.timings[101].planned_wake, 50'000);
+  EXPECT_EQ(task.timings[101].consecutive_overruns, 1u);
+  EXPECT_EQ(task.timings[102].consecutive_overruns, 0u);
+  EXPECT_EQ(task.limit_reports, 0);
+}
+
+TEST(CycleLoop, KOverrunsInARowRaiseTheLimitOnce) {
+  SimClock clock;
+  RecordingTask task(clock);
+  task.timings.reserve(2000);
+  task.delay(200, 7, 100'500);  // 7 cycles each a bit longer than a period
+  LoopConfig cfg;
+  cfg.period_ns = 100'000;
+  cfg.overrun_limit = 5;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  EXPECT_EQ(loop.stats().overruns, 7u);
+  EXPECT_EQ(loop.stats().max_consecutive_overruns, 7u);
+  EXPECT_EQ(task.limit_reports, 1);
+  // The flag arrives on the cycle after the K-th overrun.
+  for (const auto& t : task.timings) {
+    if (t.overrun_limit_reached) {
+      EXPECT_EQ(t.consecutive_overruns, 5u);
+    }
+  }
+}
+
+TEST(CycleLoop, FourOverrunsInARowAreBelowALimitOfFive) {
+  SimClock clock;
+  RecordingTask task(clock);
+  task.timings.reserve(2000);
+  task.delay(10, 4, 100'500);
+  LoopConfig cfg;
+  cfg.period_ns = 100'000;
+  cfg.overrun_limit = 5;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  EXPECT_EQ(loop.stats().overruns, 4u);
+  EXPECT_EQ(task.limit_reports, 0);
+}
+
+TEST(CycleLoop, ShutdownAfterCyclesLetsTheTaskRampDown) {
+  SimClock clock;
+  RecordingTask task(clock);
+  task.max_cycles = 1'000'000;
+  task.timings.reserve(2000);
+  LoopConfig cfg;
+  cfg.period_ns = 1'000'000;
+  cfg.shutdown_after_cycles = 300;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  EXPECT_EQ(task.timings.size(), 305u);
+  EXPECT_FALSE(task.timings[299].shutdown_requested);
+  EXPECT_TRUE(task.timings[300].shutdown_requested);
+}
+
+TEST(CycleLoop, RequestShutdownFromAnotherThreadEndsTheLoop) {
+  SimClock clock;
+  RecordingTask task(clock);
+  task.max_cycles = ~0ull;
+  task.timings.reserve(1 << 16);
+  LoopConfig cfg;
+  cfg.period_ns = 1'000;
+  CycleLoop loop(clock, cfg, task);
+  std::thread t([&] { loop.run(); });
+  while (loop.cycle_counter() < 1000) std::this_thread::yield();
+  loop.request_shutdown();
+  t.join();
+  EXPECT_TRUE(loop.finished());
+  EXPECT_EQ(task.shutdown_cycles, 5);
+}
+
+}  // namespace
+}  // namespace motion::rt
