@@ -1,10 +1,15 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace motion::config {
+
+/// At most this many axes in one config; equals drivers::kMaxAxes (the process image size),
+/// which the daemon static_asserts, since config/ depends on nothing else in the tree.
+inline constexpr std::size_t kMaxAxes = 8;
 
 /// The validated configuration: plain immutable values, built once before the loop starts.
 /// Units are in the names. The RT side never sees this struct, only what the daemon derives.

@@ -15,7 +15,9 @@ std::string join(const std::vector<ConfigError>& errors) {
 }  // namespace
 
 std::string ConfigError::to_string() const {
-  std::string out = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  std::string out = file + ":";
+  if (line > 0) out += std::to_string(line) + ":" + std::to_string(column) + ":";
+  out += ' ';
   if (!key.empty()) out += key + ": ";
   return out + reason;
 }

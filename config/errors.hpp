@@ -7,7 +7,8 @@
 namespace motion::config {
 
 /// One problem in a config, pinned to where it is: `file:line:column: key: reason`.
-/// Lines and columns are 1-based, as editors show them.
+/// Lines and columns are 1-based, as editors show them; line 0 means the error is about the
+/// file as a whole (it cannot be read) and is shown as `file: reason`.
 struct ConfigError {
   std::string file;
   int line = 0;

@@ -1,0 +1,134 @@
+#include "config/hash.hpp"
+
+#include <array>
+#include <charconv>
+
+namespace motion::config {
+namespace {
+
+class Canonical {
+ public:
+  void put(const std::string& key, const std::string& value) { out_ += key + "=" + value + "\n"; }
+  void put(const std::string& key, double value) {
+    std::array<char, 32> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    put(key, std::string(buffer.data(), result.ptr));
+  }
+  void put(const std::string& key, std::int64_t value) { put(key, std::to_string(value)); }
+  void put(const std::string& key, int value) { put(key, std::to_string(value)); }
+  void put(const std::string& key, bool value) { put(key, std::string(value ? "true" : "false")); }
+  // Strings are length-prefixed, so no name can forge a line break into another key.
+  void put_string(const std::string& key, const std::string& value) {
+    put(key, std::to_string(value.size()) + ":" + value);
+  }
+  void put_names(const std::string& key, const std::vector<std::string>& names) {
+    put(key + ".size", static_cast<std::int64_t>(names.size()));
+    for (std::size_t i = 0; i < names.size(); ++i) put_string(key + "[" + std::to_string(i) + "]", names[i]);
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+std::string at(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+
+}  // namespace
+
+std::uint64_t fnv1a_64(std::string_view bytes) noexcept {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+std::string canonical_text(const Config& c) {
+  Canonical k;
+  k.put_string("clock", c.clock);
+  k.put("rt.period_us", c.rt.period_us);
+  k.put("rt.shift_us", c.rt.shift_us);
+  k.put("rt.priority", c.rt.priority);
+  k.put("rt.cpu", c.rt.cpu);
+  k.put("rt.lock_memory", c.rt.lock_memory);
+  k.put("rt.enforce", c.rt.enforce);
+  k.put("rt.overrun_limit", c.rt.overrun_limit);
+  k.put("rt.stack_prefault_kib", c.rt.stack_prefault_kib);
+  k.put_string("log.level", c.log.level);
+  k.put("log.status_interval_s", c.log.status_interval_s);
+  k.put("axes.size", static_cast<std::int64_t>(c.axes.size()));
+  for (std::size_t i = 0; i < c.axes.size(); ++i) {
+    const AxisConfig& a = c.axes[i];
+    const std::string p = at("axes", i) + ".";
+    k.put_string(p + "name", a.name);
+    k.put(p + "torque_limit_nm", a.torque_limit_nm);
+    k.put(p + "velocity_limit_rad_s", a.velocity_limit_rad_s);
+    k.put(p + "acceleration_limit_rad_s2", a.acceleration_limit_rad_s2);
+    k.put(p + "jerk_limit_rad_s3", a.jerk_limit_rad_s3);
+    k.put(p + "position_min_rad", a.position_min_rad);
+    k.put(p + "position_max_rad", a.position_max_rad);
+    k.put(p + "following_error_limit_rad", a.following_error_limit_rad);
+    k.put(p + "encoder_counts_per_rev", a.encoder_counts_per_rev);
+    k.put(p + "initial_position_rad", a.initial_position_rad);
+    k.put(p + "friction.coulomb_nm", a.friction.coulomb_nm);
+    k.put(p + "friction.static_nm", a.friction.static_nm);
+    k.put(p + "friction.stribeck_velocity_rad_s", a.friction.stribeck_velocity_rad_s);
+    k.put(p + "friction.viscous_nm_s", a.friction.viscous_nm_s);
+  }
+  k.put("buses.size", static_cast<std::int64_t>(c.buses.size()));
+  for (std::size_t i = 0; i < c.buses.size(); ++i) {
+    const BusConfig& b = c.buses[i];
+    const std::string p = at("buses", i) + ".";
+    k.put_string(p + "name", b.name);
+    k.put_string(p + "backend", b.backend);
+    k.put_string(p + "plant", b.plant);
+    k.put(p + "substeps", b.substeps);
+    k.put_names(p + "axes", b.axes);
+  }
+  k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));
+  for (std::size_t i = 0; i < c.groups.size(); ++i) {
+    const GroupConfig& g = c.groups[i];
+    const std::string p = at("groups", i) + ".";
+    k.put_string(p + "name", g.name);
+    k.put_names(p + "axes", g.axes);
+    k.put_string(p + "law", g.law);
+    k.put(p + "velocity_filter_hz", g.velocity_filter_hz);
+    k.put_string(p + "pid.anti_windup", g.pid.anti_windup);
+    k.put(p + "pid.gravity_feedforward", g.pid.gravity_feedforward);
+    k.put(p + "pid.gains.size", static_cast<std::int64_t>(g.pid.gains.size()));
+    for (std::size_t j = 0; j < g.pid.gains.size(); ++j) {
+      const std::string q = at(p + "pid.gains", j) + ".";
+      k.put(q + "kp", g.pid.gains[j].kp);
+      k.put(q + "ki", g.pid.gains[j].ki);
+      k.put(q + "kd", g.pid.gains[j].kd);
+      k.put(q + "kaw", g.pid.gains[j].kaw);
+    }
+  }
+  const ProgramConfig& pr = c.program;
+  k.put("program.enabled", pr.enabled);
+  k.put_string("program.group", pr.group);
+  k.put("program.auto_enable", pr.auto_enable);
+  k.put("program.waypoints.size", static_cast<std::int64_t>(pr.waypoints.size()));
+  for (std::size_t i = 0; i < pr.waypoints.size(); ++i) {
+    const std::string p = at("program.waypoints", i);
+    k.put(p + ".size", static_cast<std::int64_t>(pr.waypoints[i].size()));
+    for (std::size_t j = 0; j < pr.waypoints[i].size(); ++j) k.put(at(p, j), pr.waypoints[i][j]);
+  }
+  k.put("program.move_time_s", pr.move_time_s);
+  k.put("program.dwell_s", pr.dwell_s);
+  k.put("program.repeat", pr.repeat);
+  return k.take();
+}
+
+std::string config_hash(const Config& config) {
+  const std::uint64_t h = fnv1a_64(canonical_text(config));
+  std::array<char, 17> hex{};
+  static constexpr char kDigits[] = "0123456789abcdef";
+  for (int i = 15; i >= 0; --i) {
+    hex[static_cast<std::size_t>(i)] = kDigits[(h >> (4 * (15 - i))) & 0xF];
+  }
+  return std::string(hex.data(), 16);
+}
+
+}  // namespace motion::config

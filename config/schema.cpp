@@ -1,0 +1,159 @@
+#include "config/schema.hpp"
+
+namespace motion::config {
+
+// Required keys, and why. Everything else has the default written in config.hpp.
+//
+//   axes, buses, groups       the machine itself: no default arm is guessed for a real one
+//   axes[].name               everything refers to axes by name
+//   axes[].torque_limit_nm, velocity_limit_rad_s, position_min_rad, position_max_rad
+//                             safety limits: a silent default could exceed what the machine
+//                             tolerates, so they must be written down for each axis
+//   buses[].name, buses[].axes
+//   groups[].name, groups[].axes
+//   groups[].pid, pid.gains, gains[].kp
+//                             when law is pid: no gain is safe for every inertia
+//   program.group, program.waypoints
+//                             when the program is enabled
+//
+// A missing `program` section means no program (enabled = false); a missing rt, log or clock
+// keeps the defaults. Empty axes, buses, groups or waypoints are errors.
+
+namespace {
+
+constexpr std::int64_t kMinPeriodUs = 50;       // 20 kHz: beyond what a Linux thread keeps
+constexpr std::int64_t kMaxPeriodUs = 100'000;  // 10 Hz
+constexpr int kMaxPriority = 99;
+constexpr int kMaxCpu = 1023;                   // CPU_SETSIZE − 1
+constexpr int kMaxStackPrefaultKib = 64 * 1024;
+constexpr int kMaxSubsteps = 1000;
+
+void read_rt(MapReader& m, RtConfig& rt) {
+  m.optional("period_us", rt.period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
+  m.optional("shift_us", rt.shift_us, at_least<std::int64_t>(0));
+  m.optional("priority", rt.priority, in_range(0, kMaxPriority));
+  m.optional("cpu", rt.cpu, in_range(-1, kMaxCpu));
+  m.optional("lock_memory", rt.lock_memory);
+  m.optional("enforce", rt.enforce);
+  m.optional("overrun_limit", rt.overrun_limit, at_least(1));
+  m.optional("stack_prefault_kib", rt.stack_prefault_kib, in_range(0, kMaxStackPrefaultKib));
+}
+
+void read_log(MapReader& m, LogConfig& log) {
+  m.optional("level", log.level, one_of(choices::kLogLevels));
+  m.optional("status_interval_s", log.status_interval_s, non_negative());
+}
+
+void read_friction(MapReader& m, FrictionConfig& f) {
+  m.optional("coulomb_nm", f.coulomb_nm, non_negative());
+  m.optional("static_nm", f.static_nm, non_negative());
+  m.optional("stribeck_velocity_rad_s", f.stribeck_velocity_rad_s, positive());
+  m.optional("viscous_nm_s", f.viscous_nm_s, non_negative());
+}
+
+void read_axis(MapReader& m, AxisConfig& a) {
+  m.required("name", a.name, non_empty());
+  m.required("torque_limit_nm", a.torque_limit_nm, positive());
+  m.required("velocity_limit_rad_s", a.velocity_limit_rad_s, positive());
+  m.optional("acceleration_limit_rad_s2", a.acceleration_limit_rad_s2, positive());
+  m.optional("jerk_limit_rad_s3", a.jerk_limit_rad_s3, positive());
+  const bool have_min = m.required("position_min_rad", a.position_min_rad);
+  const bool have_max = m.required("position_max_rad", a.position_max_rad);
+  m.optional("following_error_limit_rad", a.following_error_limit_rad, positive());
+  m.optional("encoder_counts_per_rev", a.encoder_counts_per_rev, positive());
+  const bool have_initial = m.optional("initial_position_rad", a.initial_position_rad);
+  m.map("friction", Need::kOptional, [&a](MapReader& f) { read_friction(f, a.friction); });
+
+  Diagnostics& d = m.diagnostics();
+  if (have_min && have_max && !(a.position_min_rad < a.position_max_rad)) {
+    d.error(d.where(m.path_of("position_max_rad")), m.path_of("position_max_rad"),
+            "must be greater than position_min_rad (" + format_number(a.position_min_rad) +
+                "), got " + format_number(a.position_max_rad));
+  } else if (have_min && have_max && !d.failed(m.path_of("initial_position_rad")) &&
+             (a.initial_position_rad < a.position_min_rad ||
+              a.initial_position_rad > a.position_max_rad)) {
+    const std::string key = m.path_of("initial_position_rad");
+    d.error(have_initial ? d.where(key) : m.location(), key,
+            "must be within [position_min_rad, position_max_rad] = [" +
+                format_number(a.position_min_rad) + ", " + format_number(a.position_max_rad) +
+                "], got " + format_number(a.initial_position_rad));
+  }
+}
+
+void read_bus(MapReader& m, BusConfig& b) {
+  std::vector<std::string> plants;
+  for (const auto& p : plant_kinds()) plants.push_back(p.name);
+  m.required("name", b.name, non_empty());
+  m.optional("backend", b.backend, one_of(choices::kBackends));
+  m.optional("plant", b.plant, one_of(plants));
+  m.optional("substeps", b.substeps, in_range(1, kMaxSubsteps));
+  m.required("axes", b.axes, min_items<std::string>(1));
+}
+
+void read_gains(MapReader& m, PidGainsConfig& g) {
+  m.required("kp", g.kp, non_negative());
+  m.optional("ki", g.ki, non_negative());
+  m.optional("kd", g.kd, non_negative());
+  m.optional("kaw", g.kaw, non_negative());
+}
+
+void read_pid(MapReader& m, PidConfig& pid) {
+  m.optional("anti_windup", pid.anti_windup, one_of(choices::kAntiWindup));
+  m.optional("gravity_feedforward", pid.gravity_feedforward);
+  m.list(
+      "gains", Need::kRequired,
+      [&pid](MapReader& item, std::size_t) { read_gains(item, pid.gains.emplace_back()); }, 1);
+}
+
+void read_group(MapReader& m, GroupConfig& g) {
+  m.required("name", g.name, non_empty());
+  m.required("axes", g.axes, min_items<std::string>(1));
+  m.optional("law", g.law, one_of(choices::kLaws));
+  m.optional("velocity_filter_hz", g.velocity_filter_hz, positive());
+  m.map("pid", g.law == "pid" ? Need::kRequired : Need::kOptional,
+        [&g](MapReader& pid) { read_pid(pid, g.pid); });
+}
+
+void read_program(MapReader& m, ProgramConfig& p) {
+  m.optional("enabled", p.enabled);
+  const Need need = p.enabled ? Need::kRequired : Need::kOptional;
+  m.optional("auto_enable", p.auto_enable);
+  m.read("group", need, p.group, non_empty());
+  m.read("waypoints", need, p.waypoints, min_items<std::vector<double>>(1));
+  m.optional("move_time_s", p.move_time_s, positive());
+  m.optional("dwell_s", p.dwell_s, non_negative());
+  m.optional("repeat", p.repeat);
+}
+
+}  // namespace
+
+const std::vector<PlantKind>& plant_kinds() {
+  static const std::vector<PlantKind> kinds{{"rigid_2link", 2}};
+  return kinds;
+}
+
+Config read_config(const YAML::Node& root, Diagnostics& diag) {
+  Config config;
+  config.source = diag.file();
+  MapReader top(root, "", location_of(root.Mark()), diag);
+  top.optional("clock", config.clock, one_of(choices::kClocks));
+  top.map("rt", Need::kOptional, [&config](MapReader& m) { read_rt(m, config.rt); });
+  top.map("log", Need::kOptional, [&config](MapReader& m) { read_log(m, config.log); });
+  top.list(
+      "axes", Need::kRequired,
+      [&config](MapReader& m, std::size_t) { read_axis(m, config.axes.emplace_back()); }, 1);
+  top.list(
+      "buses", Need::kRequired,
+      [&config](MapReader& m, std::size_t) { read_bus(m, config.buses.emplace_back()); }, 1);
+  top.list(
+      "groups", Need::kRequired,
+      [&config](MapReader& m, std::size_t) { read_group(m, config.groups.emplace_back()); }, 1);
+  if (!top.map("program", Need::kOptional,
+               [&config](MapReader& m) { read_program(m, config.program); })) {
+    config.program.enabled = false;
+  }
+  top.finish();
+  return config;
+}
+
+}  // namespace motion::config
