@@ -1,0 +1,9 @@
+motion_test(cycle_allocation_test LABELS integration
+  SOURCES cycle_allocation_test.cpp
+  LIBS motion_daemon motion_alloc_trap)
+
+motion_test(motiond_cli_test LABELS integration
+  SOURCES motiond_cli_test.cpp
+  LIBS motion_config nlohmann_json::nlohmann_json)
+target_compile_definitions(motiond_cli_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
+add_dependencies(motiond_cli_test motiond)
