@@ -252,7 +252,9 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSi
 }
 
 void AxisGroup::compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
-  const bool controlling = state_ == GroupState::kEnabled || state_ == GroupState::kStopping ||
+  // While enabling the law already runs on reference = measurement (its output is the holding
+  // torque), so the drives take over the load bumplessly when their brakes open.
+  const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled || state_ == GroupState::kStopping ||
                            (state_ == GroupState::kShutdown && torque_scale_ > 0.0);
   if (!controlling) {
     tau_.setZero();
@@ -304,7 +306,7 @@ void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
     }
     cmd.controlword = cw;
     cmd.mode = drivers::OperatingMode::kCyclicSyncTorque;
-    cmd.target_torque_nm = ds == DriveState::kOperationEnabled ? tau_[i] : 0.0;
+    cmd.target_torque_nm = tau_[i];  // a drive applies it only in Operation Enabled
     cmd.target_position_rad = reference_.position[i];
     cmd.target_velocity_rad_s = reference_.velocity[i];
   }
@@ -326,6 +328,7 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::Ev
     case GroupState::kDisabled:
       if (pending_enable_ && fault_reset_cycles_ == 0) {
         pending_enable_ = false;
+        law_->reset(state_estimate_);
         set_state(GroupState::kEnabling, events);
       }
       break;
@@ -335,7 +338,6 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::Ev
         reference_.velocity.setZero();
         reference_.acceleration.setZero();
         trajectory_.hold(reference_.position);
-        law_->reset(state_estimate_);
         set_state(GroupState::kEnabled, events);
       } else if (timing.t_k - state_since_ > params_.enable_timeout_ns) {
         fault_stop(EventCode::kDriveFault, -1, 0.0, 0.0, events);
