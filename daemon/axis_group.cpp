@@ -44,6 +44,7 @@ void AxisGroup::set_state(GroupState next, drivers::EventSink& events) noexcept 
 
 void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcept {
   moving_ = false;
+  pending_move_ = false;
   dwelling_ = false;
   // A stop that ends in a fault must not be softened into a plain stop by a later request.
   if (state_ == GroupState::kStopping && after_stop_ == GroupState::kFault) after = GroupState::kFault;
@@ -86,9 +87,21 @@ void AxisGroup::apply(const GroupCommand& c, drivers::EventSink& events) noexcep
       }
       break;
     case GroupCommand::Type::kMove:
+      // An operator's move ends the demonstration program. A move starts from rest on the
+      // current reference, so one that arrives during a segment waits for its end.
       if (state_ == GroupState::kEnabled) {
-        params_.program.enabled = false;  // an operator's move ends the demonstration program
-        plan_move(now_, c.target_rad, c.duration_s);
+        params_.program.enabled = false;
+        dwelling_ = false;
+        if (moving_) {
+          pending_move_ = true;
+          pending_target_ = c.target_rad;
+          pending_duration_s_ = c.duration_s;
+        } else {
+          plan_move(now_, c.target_rad, c.duration_s);
+        }
+      } else {
+        events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
+                    static_cast<double>(state_));
       }
       break;
     case GroupCommand::Type::kShutdown:
@@ -186,7 +199,10 @@ void AxisGroup::step_program(const rt::CycleTiming& timing, drivers::EventSink& 
     if (rt::to_seconds(timing.t_k - segment_start_) >= trajectory_.duration()) {
       moving_ = false;
       events.post(Severity::kInfo, EventCode::kMotionDone, -1, static_cast<double>(next_waypoint_));
-      if (p.enabled) {
+      if (pending_move_) {
+        pending_move_ = false;
+        plan_move(timing.t_k, pending_target_, pending_duration_s_);
+      } else if (p.enabled) {
         dwelling_ = true;
         dwell_end_ = timing.t_k + rt::from_seconds(p.dwell_s);
       }

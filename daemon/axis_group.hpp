@@ -114,6 +114,9 @@ class AxisGroup {
   int fault_reset_cycles_ = 0;
   double torque_scale_ = 1.0;
   bool moving_ = false;
+  bool pending_move_ = false;
+  std::array<double, drivers::kMaxAxes> pending_target_{};
+  double pending_duration_s_ = 0.0;
   bool dwelling_ = false;
   std::size_t next_waypoint_ = 0;
   rt::Nanos segment_start_ = 0;

@@ -22,6 +22,7 @@ const char* event_name(EventCode code) noexcept {
     case EventCode::kCommandDeadline: return "command_deadline";
     case EventCode::kQuickStop: return "quick_stop";
     case EventCode::kEStop: return "e_stop";
+    case EventCode::kCommandRejected: return "command_rejected";
     case EventCode::kMotionDone: return "motion_done";
   }
   return "unknown";

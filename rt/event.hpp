@@ -30,6 +30,7 @@ enum class EventCode : std::uint16_t {
   kCommandDeadline = 40,   ///< a streaming command's deadline passed: ramp to zero
   kQuickStop = 41,         ///< a quick stop (group stop) was commanded
   kEStop = 42,             ///< e-stop input or command
+  kCommandRejected = 43,   ///< the cycle refused a command the group's state no longer allows
   kMotionDone = 50,        ///< a move reached its end
 };
 
