@@ -3,6 +3,11 @@
 #include <algorithm>
 
 namespace motion::config {
+namespace {
+
+constexpr std::size_t kMinPrefix = 3;
+
+}  // namespace
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // Three rolling rows are enough: the swap rule looks two rows back.
@@ -30,9 +35,15 @@ std::optional<std::string> closest_match(std::string_view word,
   std::size_t best_distance = 0;
   for (const auto& candidate : candidates) {
     const std::size_t d = edit_distance(word, candidate);
-    const std::size_t allowed = std::max<std::size_t>(2, candidate.size() / 3);
+    const std::size_t allowed = std::max<std::size_t>(1, candidate.size() / 3);
     // A match must keep something of the word: replacing every character is no suggestion.
-    if (d > allowed || d >= std::max(word.size(), candidate.size())) continue;
+    const bool near = d <= allowed && d < std::max(word.size(), candidate.size());
+    // A shortened or lengthened name ("prio", "logging") is a plausible slip too.
+    const bool shorter_first = word.size() < candidate.size();
+    const std::string_view small = shorter_first ? word : std::string_view(candidate);
+    const std::string_view large = shorter_first ? std::string_view(candidate) : word;
+    const bool prefix = small.size() >= kMinPrefix && large.substr(0, small.size()) == small;
+    if (!near && !prefix) continue;
     if (!best || d < best_distance) {
       best = candidate;
       best_distance = d;

@@ -13,8 +13,9 @@ namespace motion::config {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The candidate nearest to `word`, if it is near enough to be a plausible typo: at most
-/// max(2, |candidate| / 3) edits, and fewer than the longer one's length. Ties go to the
-/// earlier candidate, so results are stable.
+/// max(1, |candidate| / 3) edits and fewer than the longer one's length, or one is a prefix of
+/// the other of at least 3 characters ("prio" for "priority"). The fewest edits win; ties go to
+/// the earlier candidate, so results are stable.
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 
