@@ -170,6 +170,7 @@ rt::LoopConfig loop_config(const config::Config& c, double duration_s) {
     l.shutdown_after_cycles = static_cast<std::uint64_t>(std::llround(duration_s * 1e9 / static_cast<double>(l.period_ns)));
   }
   l.stats_publish_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(100'000'000 / l.period_ns));  // 10 Hz
+  l.full_stats_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(rt::kNanosPerSecond / l.period_ns));  // 1 Hz
   return l;
 }
 

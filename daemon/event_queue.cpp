@@ -12,6 +12,8 @@ void EventQueue::post(rt::Severity severity, rt::EventCode code, int axis, doubl
   e.t_k = t_k_;
   e.severity = severity;
   e.code = code;
+  e.source = source_;
+  e.source_index = source_index_;
   e.axis = static_cast<std::int16_t>(axis);
   e.value = value;
   e.limit = limit;

@@ -26,6 +26,12 @@ class EventQueue final : public drivers::EventSink {
     t_k_ = t_k;
   }
 
+  /// Sets who is posting until the next call. RT-safe.
+  void set_source(rt::EventSource source, std::size_t index) noexcept {
+    source_ = source;
+    source_index_ = static_cast<std::uint8_t>(index);
+  }
+
   /// RT-safe; producer side.
   void post(rt::Severity severity, rt::EventCode code, int axis, double value = 0.0, double limit = 0.0,
             const std::uint8_t* raw = nullptr, std::size_t raw_len = 0) noexcept override;
@@ -39,6 +45,8 @@ class EventQueue final : public drivers::EventSink {
   std::uint64_t next_sequence_ = 1;
   std::uint64_t cycle_ = 0;
   rt::Nanos t_k_ = 0;
+  rt::EventSource source_ = rt::EventSource::kLoop;
+  std::uint8_t source_index_ = 0;
 };
 
 }  // namespace motion::daemon

@@ -21,6 +21,7 @@ void MotionCycle::deactivate() noexcept {
 
 bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phases) noexcept {
   events_.begin_cycle(timing.cycle, timing.t_k);
+  events_.set_source(rt::EventSource::kLoop, 0);
   if (timing.consecutive_overruns > 0) {
     events_.post(rt::Severity::kWarning, rt::EventCode::kOverrun, -1, timing.consecutive_overruns);
   }
@@ -28,26 +29,38 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
   const rt::Nanos t0 = rt::monotonic_now();
   bool bus_fault = false;
   for (std::size_t i = 0; i < buses_.size(); ++i) {
+    events_.set_source(rt::EventSource::kBus, i);
     bus_fault = buses_[i]->receive(timing.t_k, images_[i], events_) == drivers::BusStatus::kFault || bus_fault;
   }
   const rt::Nanos t1 = rt::monotonic_now();
 
+  events_.set_source(rt::EventSource::kGroup, 0);
   if (timing.shutdown_requested && !shutdown_sent_) {
     shutdown_sent_ = true;
-    for (auto& g : groups_) g->apply(GroupCommand{GroupCommand::Type::kShutdown, g->params().index, 0, {}, 0.0}, events_);
+    for (auto& g : groups_) {
+      events_.set_source(rt::EventSource::kGroup, g->params().index);
+      g->apply(GroupCommand{GroupCommand::Type::kShutdown, g->params().index, 0, {}, 0.0}, events_);
+    }
   }
   GroupCommand command;
   for (std::size_t n = 0; n < kMaxCommandsPerCycle && commands_->try_pop(command); ++n) {
-    if (command.group < groups_.size()) groups_[command.group]->apply(command, events_);
+    if (command.group < groups_.size()) {
+      events_.set_source(rt::EventSource::kGroup, command.group);
+      groups_[command.group]->apply(command, events_);
+    }
   }
   bool all_finished = true;
   for (auto& g : groups_) {
+    events_.set_source(rt::EventSource::kGroup, g->params().index);
     g->cycle(timing, bus_fault, events_);
     all_finished = all_finished && g->finished();
   }
   const rt::Nanos t2 = rt::monotonic_now();
 
-  for (std::size_t i = 0; i < buses_.size(); ++i) buses_[i]->transmit(timing.t_k, images_[i], events_);
+  for (std::size_t i = 0; i < buses_.size(); ++i) {
+    events_.set_source(rt::EventSource::kBus, i);
+    buses_[i]->transmit(timing.t_k, images_[i], events_);
+  }
   const rt::Nanos t3 = rt::monotonic_now();
 
   for (auto& g : groups_) {

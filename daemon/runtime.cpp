@@ -53,6 +53,19 @@ RunSummary collect(const config::Config& config, const rt::CycleLoop& loop, Moti
   return s;
 }
 
+Naming naming(const config::Config& config) {
+  Naming n;
+  for (const auto& g : config.groups) {
+    n.groups.push_back(g.name);
+    n.group_axes.push_back(g.axes);
+  }
+  for (const auto& b : config.buses) {
+    n.buses.push_back(b.name);
+    n.bus_axes.push_back(b.axes);
+  }
+  return n;
+}
+
 }  // namespace
 
 int run_daemon(const config::Config& config, const RunOptions& options) {
@@ -82,9 +95,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   else clock = std::make_unique<rt::MonotonicClock>();
   rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), *cycle);
 
-  std::vector<std::string> group_names;
-  for (const auto& g : config.groups) group_names.push_back(g.name);
-  Supervisor supervisor(loop, *cycle, group_names, config.log.status_interval_s);
+  Supervisor supervisor(loop, *cycle, naming(config), config.log.status_interval_s);
 
   // The RT thread sets itself up, reports, then waits for the go (or the order to give up).
   std::promise<rt::RtReport> report_promise;

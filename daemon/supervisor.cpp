@@ -8,11 +8,31 @@
 
 namespace motion::daemon {
 
-Supervisor::Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std::string> group_names,
-                       double status_interval_s)
+std::string Naming::describe(const rt::Event& e) const {
+  const auto pick = [](const std::vector<std::string>& names, std::size_t i) {
+    return i < names.size() ? names[i] : std::to_string(i);
+  };
+  std::string out;
+  const std::vector<std::string>* axes = nullptr;
+  switch (e.source) {
+    case rt::EventSource::kLoop: return "loop";
+    case rt::EventSource::kBus:
+      out = "bus " + pick(buses, e.source_index);
+      if (e.source_index < bus_axes.size()) axes = &bus_axes[e.source_index];
+      break;
+    case rt::EventSource::kGroup:
+      out = "group " + pick(groups, e.source_index);
+      if (e.source_index < group_axes.size()) axes = &group_axes[e.source_index];
+      break;
+  }
+  if (e.axis >= 0) out += " axis " + (axes ? pick(*axes, static_cast<std::size_t>(e.axis)) : std::to_string(e.axis));
+  return out;
+}
+
+Supervisor::Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, Naming naming, double status_interval_s)
     : loop_(loop),
       cycle_(cycle),
-      group_names_(std::move(group_names)),
+      naming_(std::move(naming)),
       status_interval_ns_(rt::from_seconds(status_interval_s)),
       latest_(cycle.group_count()) {
   next_status_ = rt::monotonic_now() + status_interval_ns_;
@@ -21,7 +41,7 @@ Supervisor::Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std:
 void Supervisor::log_event(const rt::Event& e) const {
   const char* name = rt::event_name(e.code);
   if (e.code == rt::EventCode::kStateChange) {
-    spdlog::info("[cycle {}] group state {} -> {}", e.cycle, group_state_name(static_cast<GroupState>(std::lround(e.limit))),
+    spdlog::info("[cycle {}] {} state {} -> {}", e.cycle, naming_.describe(e), group_state_name(static_cast<GroupState>(std::lround(e.limit))),
                  group_state_name(static_cast<GroupState>(std::lround(e.value))));
     return;
   }
@@ -30,8 +50,9 @@ void Supervisor::log_event(const rt::Event& e) const {
   const auto level = e.severity == rt::Severity::kFault     ? spdlog::level::err
                      : e.severity == rt::Severity::kWarning ? spdlog::level::warn
                                                             : spdlog::level::info;
-  spdlog::log(level, "[cycle {}] #{} {} {} axis {} value {:.6g} limit {:.6g}{}{}", e.cycle, e.sequence,
-              rt::severity_name(e.severity), name, e.axis, e.value, e.limit, raw.empty() ? "" : " raw ", raw);
+  spdlog::log(level, "[cycle {}] #{} {} {}: {} value {:.6g} limit {:.6g}{}{}", e.cycle, e.sequence,
+              rt::severity_name(e.severity), name, naming_.describe(e), e.value, e.limit, raw.empty() ? "" : " raw ",
+              raw);
 }
 
 void Supervisor::log_status() {

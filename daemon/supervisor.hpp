@@ -10,12 +10,22 @@
 
 namespace motion::daemon {
 
+/// Names for what the RT side reports by index.
+struct Naming {
+  std::vector<std::string> groups;
+  std::vector<std::vector<std::string>> group_axes;
+  std::vector<std::string> buses;
+  std::vector<std::vector<std::string>> bus_axes;
+  /// "group arm axis elbow", "bus sim0", "loop" ...
+  std::string describe(const rt::Event& e) const;
+};
+
 /// The non-RT side of the loop: drains the event and sample rings, logs events and a periodic
 /// status line, keeps the latest sample of each group. Runs on the main thread; never blocks
 /// the RT thread (the rings drop when it falls behind, and the drops are counted).
 class Supervisor {
  public:
-  Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std::string> group_names, double status_interval_s);
+  Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, Naming naming, double status_interval_s);
 
   /// Drains what is waiting and logs; call every few milliseconds.
   void poll();
@@ -34,7 +44,7 @@ class Supervisor {
 
   rt::CycleLoop& loop_;
   MotionCycle& cycle_;
-  std::vector<std::string> group_names_;
+  Naming naming_;
   rt::Nanos status_interval_ns_;
   rt::Nanos next_status_ = 0;
   std::uint64_t faults_ = 0;

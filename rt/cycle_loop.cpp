@@ -2,8 +2,8 @@
 
 namespace motion::rt {
 
-CycleLoop::CycleLoop(Clock& clock, const LoopConfig& config, CycleTask& task) noexcept
-    : clock_(clock), config_(config), task_(task) {}
+CycleLoop::CycleLoop(Clock& clock, const LoopConfig& config, CycleTask& task)
+    : clock_(clock), config_(config), task_(task), full_stats_(std::make_unique<LatestValue<CycleStats>>()) {}
 
 void CycleLoop::run() noexcept {
   running_.store(true, std::memory_order_release);
@@ -67,6 +67,9 @@ void CycleLoop::run() noexcept {
 
     if (stats_.cycles % config_.stats_publish_every == 0 || !keep_going) {
       summaries_.publish(summarize(stats_));
+    }
+    if (stats_.cycles % config_.full_stats_every == 0) {
+      full_stats_->publish(stats_);
     }
     if (!keep_going) {
       break;

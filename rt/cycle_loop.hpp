@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 
 #include "rt/clock.hpp"
 #include "rt/cycle_stats.hpp"
@@ -42,13 +43,14 @@ struct LoopConfig {
   std::uint32_t overrun_limit = 10;  ///< K overruns in a row → `overrun_limit_reached`
   std::uint64_t shutdown_after_cycles = 0;  ///< 0: run until asked; else ask for a clean stop then
   std::uint64_t stats_publish_every = 100;  ///< cycles between summaries for the non-RT side
+  std::uint64_t full_stats_every = 1000;    ///< cycles between full copies (histograms) for telemetry
 };
 
 /// The fixed-rate executive. `run()` executes on the calling thread (make it the RT thread);
 /// everything it touches is allocated by the constructor.
 class CycleLoop {
  public:
-  CycleLoop(Clock& clock, const LoopConfig& config, CycleTask& task) noexcept;
+  CycleLoop(Clock& clock, const LoopConfig& config, CycleTask& task);
 
   /// Runs cycles until the task finishes or `request_stop()`. RT-safe after entry.
   void run() noexcept;
@@ -66,6 +68,8 @@ class CycleLoop {
 
   /// Non-RT reader of the periodic summaries.
   bool read_summary(StatsSummary& out) noexcept { return summaries_.read(out); }
+  /// Non-RT reader of the periodic full copies, histograms included.
+  bool read_full_stats(CycleStats& out) noexcept { return full_stats_->read(out); }
   /// Full statistics; read only after `run()` has returned.
   const CycleStats& stats() const noexcept { return stats_; }
   const LoopConfig& config() const noexcept { return config_; }
@@ -76,6 +80,7 @@ class CycleLoop {
   CycleTask& task_;
   CycleStats stats_;
   LatestValue<StatsSummary> summaries_;
+  std::unique_ptr<LatestValue<CycleStats>> full_stats_;  // large: on the heap, allocated once
   // Flags and counters below are relaxed: each is a single value with no data published behind it,
   // except finished_, whose release on exit publishes stats_ to a reader that acquires it.
   std::atomic<bool> shutdown_{false};

@@ -34,6 +34,10 @@ enum class EventCode : std::uint16_t {
   kMotionDone = 50,        ///< a move reached its end
 };
 
+/// Who raised an event: the loop itself, a bus (axis = index on the bus) or a group (axis =
+/// index in the group).
+enum class EventSource : std::uint8_t { kLoop = 0, kBus = 1, kGroup = 2 };
+
 /// One event, a plain value that crosses the RT → non-RT queue.
 struct Event {
   std::uint64_t sequence = 0;  ///< gap-free per process; a gap on the reader side means drops
@@ -41,7 +45,9 @@ struct Event {
   Nanos t_k = 0;
   Severity severity = Severity::kInfo;
   EventCode code = EventCode::kStateChange;
-  std::int16_t axis = -1;      ///< axis index, or -1 for the whole group
+  EventSource source = EventSource::kLoop;
+  std::uint8_t source_index = 0;  ///< which bus or group
+  std::int16_t axis = -1;      ///< axis index within the source, or -1 for all of it
   double value = 0.0;
   double limit = 0.0;
   std::array<std::uint8_t, 8> raw{};

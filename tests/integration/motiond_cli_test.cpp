@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,27 @@ TEST(MotiondCli, SimulatedRunReportsCyclesAndTrackingError) {
   }
   EXPECT_EQ(j["faults"].get<int>(), 0);
   EXPECT_NE(r.output.find("RMS tracking error"), std::string::npos);
+  std::filesystem::remove(json_path);
+}
+
+TEST(MotiondCli, RunsAtEightKilohertz) {
+  std::string text(motion::config::embedded_default_yaml());
+  for (auto [from, to] : {std::pair{"period_us: 1000", "period_us: 125 "}, std::pair{"shift_us: 200", "shift_us: 40 "}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, std::string(from).size(), to);
+  }
+  const std::string cfg_path = temp_path("8khz.yaml");
+  const std::string json_path = temp_path("8khz.json");
+  std::ofstream(cfg_path) << text;
+  const ProcessResult r = run_motiond({"--config", cfg_path, "--clock", "sim", "--duration", "1", "--stats-json", json_path});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json_path);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["period_ns"].get<std::int64_t>(), 125'000);
+  EXPECT_GE(j["cycles"].get<std::uint64_t>(), 7990u);
+  EXPECT_EQ(j["faults"].get<int>(), 0);
+  std::filesystem::remove(cfg_path);
   std::filesystem::remove(json_path);
 }
 
