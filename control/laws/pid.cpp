@@ -35,7 +35,11 @@ LawStatus PidController::update(const JointReference& ref, const JointState& sta
     const PidAxisGains& g = config_.axis[i];
     const double e = ref.position[i] - state.position[i];
     const double ed = ref.velocity[i] - state.velocity[i];
-    double feedforward = gravity_[i];
+    double feedforward = gravity_[i] + g.kv * ref.velocity[i] + g.ka * ref.acceleration[i];
+    if (config_.friction.enabled) {
+      const double v = config_.friction.velocity == FrictionVelocity::kReference ? ref.velocity[i] : state.velocity[i];
+      feedforward += config_.friction.friction.joint[i].torque(v);
+    }
     if (model_ != nullptr && config_.acceleration_feedforward) {
       feedforward += mass_(i, i) * ref.acceleration[i];
     }

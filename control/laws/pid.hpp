@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/laws/controller.hpp"
+#include "control/laws/friction_feedforward.hpp"
 #include "control/models/dynamics_model.hpp"
 
 namespace motion::control {
@@ -16,6 +17,8 @@ struct PidAxisGains {
   double ki = 0.0;   ///< N m / (rad s)
   double kd = 0.0;   ///< N m s / rad
   double kaw = 0.0;  ///< back-calculation gain (1/s); 0 picks sqrt(ki/kd) style default 1/Tt
+  double kv = 0.0;   ///< velocity feedforward on q̇_ref (N m s / rad), e.g. the viscous friction
+  double ka = 0.0;   ///< acceleration feedforward on q̈_ref (kg m²), an inertia without a model
 };
 
 struct PidConfig {
@@ -24,10 +27,12 @@ struct PidConfig {
   AntiWindup anti_windup = AntiWindup::kBackCalculation;
   bool gravity_feedforward = true;
   bool acceleration_feedforward = false;  ///< adds diag(M(q)) q̈_ref when a model is given
+  FrictionFeedforwardConfig friction;     ///< τ̂f added to the output (off by default)
 };
 
-/// Independent-joint PID with anti-windup, output saturation and gravity feedforward:
-///   τ = sat(Kp e + I + Kd ė + ĝ(q)),  İ = Ki e (+ kaw (τ_sat − τ) for back-calculation).
+/// Independent-joint PID with anti-windup, output saturation and feedforward:
+///   τ = sat(Kp e + I + Kd ė + ĝ(q) + kv q̇_ref + ka q̈_ref [+ M_ii q̈_ref] [+ τ̂f]),
+///   İ = Ki e (+ kaw (τ_sat − τ) for back-calculation).
 /// The integral state is kept in torque units so that both anti-windup rules act on it directly.
 class PidController final : public Controller {
  public:

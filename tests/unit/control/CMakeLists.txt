@@ -15,3 +15,7 @@ motion_test(chain_loader_test LABELS unit
   SOURCES chain_loader_test.cpp
   LIBS motion_control motion_control_io)
 target_compile_definitions(chain_loader_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+motion_test(laws_test LABELS unit
+  SOURCES laws_test.cpp chain_fixtures.cpp
+  LIBS motion_control)
