@@ -19,3 +19,7 @@ target_compile_definitions(chain_loader_test PRIVATE MOTION_ROBOTS_DIR="${PROJEC
 motion_test(laws_test LABELS unit
   SOURCES laws_test.cpp chain_fixtures.cpp
   LIBS motion_control)
+
+motion_test(estimation_test LABELS unit
+  SOURCES estimation_test.cpp
+  LIBS motion_control)
