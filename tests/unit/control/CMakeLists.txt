@@ -23,3 +23,12 @@ motion_test(laws_test LABELS unit
 motion_test(estimation_test LABELS unit
   SOURCES estimation_test.cpp
   LIBS motion_control)
+
+motion_test(trajectory_test LABELS unit
+  SOURCES trajectory_test.cpp
+  LIBS motion_control)
+
+motion_test(control_alloc_test LABELS unit
+  SOURCES alloc_test.cpp chain_fixtures.cpp
+  LIBS motion_control motion_control_io motion_alloc_trap)
+target_compile_definitions(control_alloc_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
