@@ -1,0 +1,2 @@
+add_subdirectory(motion-sim)
+add_subdirectory(bench)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/types.hpp"
+
+namespace motion::sim {
+
+/// The delta report's comparison, on the foundation's 2-link arm: four laws under five
+/// conditions, each run on the same trajectory and the same noise sequence.
+struct TrackingOptions {
+  double duration_s = 12.0;
+  double period_s = 1e-3;
+  int substeps = 4;
+  unsigned long seed = 1;
+  bool record = false;  ///< keep the time series (for plots)
+};
+
+struct TrackingRun {
+  std::string law;
+  std::string condition;
+  std::vector<double> mse_rad2;      ///< per joint, over the whole run
+  std::vector<double> max_tau_nm;    ///< per joint
+  bool finite = true;                ///< false if the run diverged
+  // Time series when recorded: t, then per joint reference and actual position.
+  std::vector<double> t_s;
+  std::vector<std::vector<double>> reference, actual;
+};
+
+const std::vector<std::string>& tracking_laws();
+const std::vector<std::string>& tracking_conditions();
+/// One-line description of the trajectory, for the output header.
+std::string tracking_trajectory_description();
+/// One-line description of a condition.
+std::string tracking_condition_description(const std::string& condition);
+
+/// Runs one law under one condition. Throws std::invalid_argument for unknown names.
+TrackingRun run_tracking(const std::string& law, const std::string& condition, const TrackingOptions& options);
+
+}  // namespace motion::sim
