@@ -68,6 +68,10 @@ ChainModel::ChainModel(std::string name, const std::vector<ChainJointSpec>& join
     origin_r_[k] = rpy_rotation(j.origin_rpy_rad);
     origin_p_[k] = j.origin_xyz_m;
     axis_[k] = j.axis.normalized();
+    axis_kind_[k] = axis_[k] == Vec3::UnitX()   ? AxisKind::kX
+                    : axis_[k] == Vec3::UnitY() ? AxisKind::kY
+                    : axis_[k] == Vec3::UnitZ() ? AxisKind::kZ
+                                                : AxisKind::kGeneral;
     mass_[k] = j.link.mass_kg;
     com_[k] = j.link.com_m;
     h_[k] = j.link.mass_kg * j.link.com_m;

@@ -15,6 +15,9 @@ enum class JointType : std::uint8_t {
   kPrismatic,  ///< translation along the axis (m)
 };
 
+/// Which coordinate axis a joint turns about (precomputed: the common case takes a shortcut).
+enum class AxisKind : std::uint8_t { kX, kY, kZ, kGeneral };
+
 /// Mass properties of one link, in the link's frame (the frame of the joint that moves it).
 struct LinkInertia {
   double mass_kg = 0.0;
@@ -59,6 +62,7 @@ class ChainModel {
   const Mat3& origin_rotation(Eigen::Index i) const noexcept { return origin_r_[i]; }
   const Vec3& origin_translation(Eigen::Index i) const noexcept { return origin_p_[i]; }
   const Vec3& axis(Eigen::Index i) const noexcept { return axis_[i]; }  ///< unit length
+  AxisKind axis_kind(Eigen::Index i) const noexcept { return axis_kind_[i]; }
   double mass(Eigen::Index i) const noexcept { return mass_[i]; }
   const Vec3& first_moment(Eigen::Index i) const noexcept { return h_[i]; }      ///< m c
   const Mat3& inertia_com(Eigen::Index i) const noexcept { return i_com_[i]; }
@@ -75,6 +79,7 @@ class ChainModel {
   std::array<Mat3, kMaxJoints> origin_r_{};
   std::array<Vec3, kMaxJoints> origin_p_{};
   std::array<Vec3, kMaxJoints> axis_{};
+  std::array<AxisKind, kMaxJoints> axis_kind_{};
   std::array<double, kMaxJoints> mass_{};
   std::array<Vec3, kMaxJoints> h_{};
   std::array<Vec3, kMaxJoints> com_{};

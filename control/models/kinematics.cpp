@@ -9,7 +9,30 @@ void joint_transforms(const ChainModel& model, const JointVector& q, ChainData& 
   for (Eigen::Index i = 0; i < n; ++i) {
     const Mat3& r0 = model.origin_rotation(i);
     if (model.type(i) == JointType::kRevolute) {
-      data.parent_r[i].noalias() = r0 * axis_rotation(model.axis(i), std::sin(q[i]), std::cos(q[i]));
+      const double s = std::sin(q[i]);
+      const double c = std::cos(q[i]);
+      Mat3& r = data.parent_r[i];
+      // R0 · R_axis(q) column by column for coordinate axes (the usual URDF case).
+      switch (model.axis_kind(i)) {
+        case AxisKind::kX:
+          r.col(0) = r0.col(0);
+          r.col(1) = c * r0.col(1) + s * r0.col(2);
+          r.col(2) = c * r0.col(2) - s * r0.col(1);
+          break;
+        case AxisKind::kY:
+          r.col(0) = c * r0.col(0) - s * r0.col(2);
+          r.col(1) = r0.col(1);
+          r.col(2) = s * r0.col(0) + c * r0.col(2);
+          break;
+        case AxisKind::kZ:
+          r.col(0) = c * r0.col(0) + s * r0.col(1);
+          r.col(1) = c * r0.col(1) - s * r0.col(0);
+          r.col(2) = r0.col(2);
+          break;
+        case AxisKind::kGeneral:
+          r.noalias() = r0 * axis_rotation(model.axis(i), s, c);
+          break;
+      }
       data.parent_p[i] = model.origin_translation(i);
     } else {
       data.parent_r[i] = r0;

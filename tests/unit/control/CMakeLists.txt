@@ -6,7 +6,7 @@ motion_test(chain_dynamics_test LABELS unit
 target_compile_definitions(chain_dynamics_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
 motion_test(chain_kdl_test LABELS unit
-  SOURCES chain_kdl_test.cpp chain_fixtures.cpp kdl_chain.cpp
+  SOURCES chain_kdl_test.cpp chain_fixtures.cpp ${PROJECT_SOURCE_DIR}/tools/bench/kdl_chain.cpp
   LIBS motion_control motion_control_io ${orocos_kdl_LIBRARIES})
 target_include_directories(chain_kdl_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(chain_kdl_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")

@@ -8,7 +8,7 @@
 #include "control/io/urdf_loader.hpp"
 #include "control/models/crba.hpp"
 #include "control/models/rnea.hpp"
-#include "kdl_chain.hpp"
+#include "tools/bench/kdl_chain.hpp"
 
 namespace motion::control {
 namespace {
@@ -18,7 +18,7 @@ TEST(ChainVersusKdl, RneaAndMassMatrixAgreeOnTheSixAxisArm) {
   const ChainModel model = load_urdf(std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf");
   ASSERT_EQ(model.dof(), 6);
   ChainData data(model);
-  const KDL::Chain chain = test::to_kdl(model);
+  const KDL::Chain chain = bench::to_kdl(model);
   ASSERT_EQ(chain.getNrOfJoints(), 6U);
   const Vec3& g = model.gravity();
   KDL::ChainIdSolver_RNE id(chain, KDL::Vector(g.x(), g.y(), g.z()));

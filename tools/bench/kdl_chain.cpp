@@ -1,11 +1,16 @@
-#include "kdl_chain.hpp"
+#include "tools/bench/kdl_chain.hpp"
 
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
 
-namespace motion::control::test {
+namespace motion::bench {
+
+using control::ChainModel;
+using control::JointType;
+using control::Mat3;
+using control::Vec3;
 
 KDL::Chain to_kdl(const ChainModel& model) {
   KDL::Chain chain;
@@ -29,4 +34,4 @@ KDL::Chain to_kdl(const ChainModel& model) {
   return chain;
 }
 
-}  // namespace motion::control::test
+}  // namespace motion::bench

@@ -4,10 +4,10 @@
 
 #include "control/models/chain_model.hpp"
 
-namespace motion::control::test {
+namespace motion::bench {
 
 /// The same chain in KDL: per joint, a fixed segment for the joint origin, then a moving
 /// segment whose tip frame is the link frame and whose inertia is the link's.
-KDL::Chain to_kdl(const ChainModel& model);
+KDL::Chain to_kdl(const control::ChainModel& model);
 
-}  // namespace motion::control::test
+}  // namespace motion::bench
