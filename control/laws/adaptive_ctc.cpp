@@ -36,6 +36,7 @@ AdaptiveCtcController::AdaptiveCtcController(Regressor& regressor, const Adaptiv
   pi_ = pi0_;
   rate_.setZero(p);
   y_.setZero(n_, p);
+  known_.setZero(n_);
   r_.setZero(n_);
   v_.setZero(n_);
   a_.setZero(n_);
@@ -59,8 +60,9 @@ LawStatus AdaptiveCtcController::update(const JointReference& ref, const JointSt
     v_[i] = ref.velocity[i] + lambda * e;
     a_[i] = ref.acceleration[i] + lambda * ed;
   }
-  regressor_.compute(state.position, state.velocity, v_, a_, y_);
-  tau.noalias() = y_ * pi_;
+  regressor_.compute(state.position, state.velocity, v_, a_, y_, known_);
+  tau = known_;
+  tau.noalias() += y_ * pi_;
   for (Eigen::Index i = 0; i < n_; ++i) tau[i] += config_.axis[i].k_nm_s * r_[i];
   add_friction_feedforward(config_.friction, ref.velocity, state.velocity, tau);
   if (!tau.allFinite()) {

@@ -20,7 +20,7 @@ struct AdaptiveCtcConfig {
 
 /// Slotine–Li adaptive computed torque:
 ///   e = qd − q, r = ė + Λ e, v = q̇d + Λ e, a = q̈d + Λ ė,
-///   τ = sat(Y(q, q̇, v, a) π̂ + K r + τ̂f),   dπ̂/dt = Γ Yᵀ r,
+///   τ = sat(τ₀ + Y(q, q̇, v, a) π̂ + K r + τ̂f),   dπ̂/dt = Γ Yᵀ r,
 /// starting from the regressor's nominal π₀. V = ½ sᵀ M s + ½ π̃ᵀ Γ⁻¹ π̃ decreases (s = −r).
 /// Anti-windup: a joint whose output is clipped and whose r pushes further into the clip does
 /// not drive the adaptation in that cycle; estimates are projected onto the optional box.
@@ -43,7 +43,7 @@ class AdaptiveCtcController final : public Controller {
   AdaptiveCtcConfig config_;
   ParamVector pi0_, pi_, rate_;
   RegressorMatrix y_;
-  JointVector r_, v_, a_, r_adapt_;
+  JointVector known_, r_, v_, a_, r_adapt_;
 };
 
 }  // namespace motion::control

@@ -30,18 +30,21 @@ void ExtendedRegressor::nominal(ParamVector& pi) const noexcept {
 }
 
 void ExtendedRegressor::compute(const JointVector& q, const JointVector& qd, const JointVector& v,
-                                const JointVector& a, RegressorMatrix& y) noexcept {
+                                const JointVector& a, RegressorMatrix& y, JointVector& tau_known) noexcept {
   y.setZero(n_, p_);
+  model_.mass_matrix(q, m_);
+  model_.coriolis_matrix(q, qd, c_);
+  model_.gravity(q, g_);
+  tau0_.noalias() = m_ * a;
+  tau0_.noalias() += c_ * v;
+  tau0_ += g_;
   Eigen::Index col = 0;
   if (config_.torque_scale) {
-    model_.mass_matrix(q, m_);
-    model_.coriolis_matrix(q, qd, c_);
-    model_.gravity(q, g_);
-    tau0_.noalias() = m_ * a;
-    tau0_.noalias() += c_ * v;
-    tau0_ += g_;
     for (Eigen::Index i = 0; i < n_; ++i) y(i, col + i) = tau0_[i];
     col += n_;
+    tau_known.setZero(n_);
+  } else {
+    tau_known = tau0_;
   }
   if (config_.constant_bias) {
     for (Eigen::Index i = 0; i < n_; ++i) y(i, col + i) = 1.0;

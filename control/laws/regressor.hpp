@@ -11,8 +11,9 @@ using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kM
 using RegressorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxJoints, kMaxParams>;
 
 /// A linear parameterisation of the dynamics in Slotine–Li form:
-///   Y(q, q̇, v, a) π = M(q) a + C(q, q̇) v + g(q) + (terms linear in π),
-/// so that with v = q̇ and a = q̈ it is the inverse dynamics. Allocation-free once built.
+///   τ₀(q, q̇, v, a) + Y(q, q̇, v, a) π = M(q) a + C(q, q̇) v + g(q) + (terms linear in π),
+/// with τ₀ the part the regressor knows without parameters (zero when Y carries the whole
+/// model), so that with v = q̇ and a = q̈ it is the inverse dynamics. Allocation-free once built.
 class Regressor {
  public:
   virtual ~Regressor() = default;
@@ -20,9 +21,9 @@ class Regressor {
   virtual Eigen::Index parameters() const noexcept = 0;
   /// The nominal parameters π₀ (the model as given). Set-up and RT-safe.
   virtual void nominal(ParamVector& pi) const noexcept = 0;
-  /// Y at one instant. RT-safe.
+  /// Y and τ₀ at one instant. RT-safe.
   virtual void compute(const JointVector& q, const JointVector& qd, const JointVector& v, const JointVector& a,
-                       RegressorMatrix& y) noexcept = 0;
+                       RegressorMatrix& y, JointVector& tau_known) noexcept = 0;
 };
 
 /// Which uncertainties the extended regressor models (the delta report's parameterisation).
@@ -33,8 +34,10 @@ struct ExtendedRegressorConfig {
   int coupling_source[kMaxJoints] = {-1, -1, -1, -1, -1, -1, -1, -1};
 };
 
-/// Y = [diag(τ₀) | I | coupling columns], τ₀ = M̂ a + Ĉ(q, q̇) v + ĝ of a nominal model:
-/// π = [scale per joint (nominal 1); bias per joint (0); coupling gain per coupled joint (0)].
+/// With τm = M̂ a + Ĉ(q, q̇) v + ĝ of a nominal model:
+///   Y = [diag(τm) | I | coupling columns], τ₀ = 0,   π = [scale per joint (nominal 1); bias per
+///   joint (0); coupling gain per coupled joint (0)];
+/// without the scale columns the nominal model is the known part instead: τ₀ = τm.
 class ExtendedRegressor final : public Regressor {
  public:
   /// Throws std::invalid_argument for a coupling source out of range or no feature chosen.
@@ -45,7 +48,7 @@ class ExtendedRegressor final : public Regressor {
   Eigen::Index parameters() const noexcept override { return p_; }
   void nominal(ParamVector& pi) const noexcept override;
   void compute(const JointVector& q, const JointVector& qd, const JointVector& v, const JointVector& a,
-               RegressorMatrix& y) noexcept override;
+               RegressorMatrix& y, JointVector& tau_known) noexcept override;
 
  private:
   DynamicsModel& model_;

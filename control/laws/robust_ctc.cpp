@@ -17,6 +17,7 @@ RobustCtcController::RobustCtcController(Regressor& regressor, const RobustCtcCo
   regressor_.nominal(pi0_);
   w_.setZero(regressor_.parameters());
   y_.setZero(n_, regressor_.parameters());
+  known_.setZero(n_);
   r_.setZero(n_);
   v_.setZero(n_);
   a_.setZero(n_);
@@ -37,12 +38,13 @@ LawStatus RobustCtcController::update(const JointReference& ref, const JointStat
     v_[i] = ref.velocity[i] + lambda * e;
     a_[i] = ref.acceleration[i] + lambda * ed;
   }
-  regressor_.compute(state.position, state.velocity, v_, a_, y_);
+  regressor_.compute(state.position, state.velocity, v_, a_, y_, known_);
   w_.noalias() = y_.transpose() * r_;
   const double norm = w_.norm();
   const double scale = config_.rho / (norm > config_.epsilon ? norm : config_.epsilon);
   w_ = pi0_ + scale * w_;
-  tau.noalias() = y_ * w_;
+  tau = known_;
+  tau.noalias() += y_ * w_;
   for (Eigen::Index i = 0; i < n_; ++i) tau[i] += config_.axis[i].k_nm_s * r_[i];
   add_friction_feedforward(config_.friction, ref.velocity, state.velocity, tau);
   if (!tau.allFinite()) {

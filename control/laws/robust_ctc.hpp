@@ -23,7 +23,7 @@ struct RobustCtcConfig {
 /// Passivity-based robust computed torque (Spong's robust law in Slotine–Li form):
 ///   e = qd − q, r = ė + Λ e, v = q̇d + Λ e, a = q̈d + Λ ė, w = Y(q, q̇, v, a)ᵀ r,
 ///   δπ = ρ w / ‖w‖ if ‖w‖ > ε, else ρ w / ε,
-///   τ = sat(Y (π₀ + δπ) + K r + τ̂f).
+///   τ = sat(τ₀ + Y (π₀ + δπ) + K r + τ̂f).
 /// If ‖π − π₀‖ ≤ ρ the error is uniformly ultimately bounded, the bound shrinking with ε.
 /// No integral or adaptive state: saturation cannot wind up.
 class RobustCtcController final : public Controller {
@@ -43,7 +43,7 @@ class RobustCtcController final : public Controller {
   RobustCtcConfig config_;
   ParamVector pi0_, w_;
   RegressorMatrix y_;
-  JointVector r_, v_, a_;
+  JointVector known_, r_, v_, a_;
 };
 
 }  // namespace motion::control

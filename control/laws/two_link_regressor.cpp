@@ -20,7 +20,8 @@ void TwoLinkRegressor::parameters_of(const TwoLinkParams& p, bool include_rotors
 void TwoLinkRegressor::nominal(ParamVector& pi) const noexcept { parameters_of(p_, rotors_, pi); }
 
 void TwoLinkRegressor::compute(const JointVector& q, const JointVector& qd, const JointVector& v,
-                               const JointVector& a, RegressorMatrix& y) noexcept {
+                               const JointVector& a, RegressorMatrix& y, JointVector& tau_known) noexcept {
+  tau_known.setZero(2);
   const double c1 = std::cos(q[0]);
   const double c2 = std::cos(q[1]);
   const double s2 = std::sin(q[1]);

@@ -104,18 +104,23 @@ int tracking(const std::string& format, const std::string& plot_dir, double dura
     out << c << "condition " << condition << ": " << motion::sim::tracking_condition_description(condition)
         << (md ? "  \n" : "\n");
   }
-  if (md) out << "\n| law | condition | joint | mse (rad²) | max abs tau (N m) |\n|---|---|---|---|---|\n";
-  else out << "law\tcondition\tjoint\tmse\tmax_abs_tau_nm\n";
+  if (md) {
+    out << "\n| law | condition | joint | mse (rad²) | max abs tau (N m) | after 1 s (N m) |\n|---|---|---|---|---|---|\n";
+  } else {
+    out << "law\tcondition\tjoint\tmse\tmax_abs_tau_nm\tmax_abs_tau_after_1s_nm\n";
+  }
   for (const auto& condition : conditions) {
     for (const auto& law : laws) {
       const TrackingRun& r = runs.at(law + "/" + condition);
       for (std::size_t j = 0; j < r.mse_rad2.size(); ++j) {
         if (md) {
           out << "| " << law << " | " << condition << " | " << j + 1 << " | " << sci(r.mse_rad2[j]) << " | "
-              << std::fixed << std::setprecision(2) << r.max_tau_nm[j] << std::defaultfloat << " |\n";
+              << std::fixed << std::setprecision(2) << r.max_tau_nm[j] << " | " << r.max_tau_settled_nm[j]
+              << std::defaultfloat << " |\n";
         } else {
           out << law << '\t' << condition << '\t' << j + 1 << '\t' << sci(r.mse_rad2[j]) << '\t' << std::fixed
-              << std::setprecision(2) << r.max_tau_nm[j] << std::defaultfloat << '\n';
+              << std::setprecision(2) << r.max_tau_nm[j] << '\t' << r.max_tau_settled_nm[j] << std::defaultfloat
+              << '\n';
         }
       }
     }

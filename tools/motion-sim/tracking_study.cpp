@@ -140,6 +140,11 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
   control::ExtendedRegressorConfig regressor_config;
   regressor_config.coupling_source[1] = 0;
   control::ExtendedRegressor regressor(model, regressor_config);
+  // The robust law bounds torque-like uncertainty (bias, coupling) directly: a torque-scale column
+  // would multiply its boundary-layer gain by τ₀² and make it chatter on encoder noise.
+  control::ExtendedRegressorConfig robust_regressor_config = regressor_config;
+  robust_regressor_config.torque_scale = false;
+  control::ExtendedRegressor robust_regressor(model, robust_regressor_config);
 
   std::unique_ptr<control::Controller> law;
   if (law_name == "pid") {
@@ -161,9 +166,9 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
     control::RobustCtcConfig c;
     c.torque_limit_nm = limit;
     for (int i = 0; i < kJoints; ++i) c.axis[i] = {wn, 2.0 * m0(i, i) * wn};
-    c.rho = 8.0;
-    c.epsilon = 2.0;
-    law = std::make_unique<control::RobustCtcController>(regressor, c);
+    c.rho = 8.0;      // N m: covers the largest bias of the study
+    c.epsilon = 0.5;  // rad/s of ‖Yᵀr‖: inside it the correction is a gain ρ/ε on r
+    law = std::make_unique<control::RobustCtcController>(robust_regressor, c);
   } else if (law_name == "adaptive") {
     control::AdaptiveCtcConfig c;
     c.torque_limit_nm = limit;
@@ -185,6 +190,7 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
   run.condition = condition_name;
   run.mse_rad2.assign(kJoints, 0.0);
   run.max_tau_nm.assign(kJoints, 0.0);
+  run.max_tau_settled_nm.assign(kJoints, 0.0);
   if (opt.record) {
     run.reference.assign(kJoints, {});
     run.actual.assign(kJoints, {});
@@ -209,6 +215,7 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
       const double e = ref.position[i] - rigid.position()[i];
       run.mse_rad2[i] += e * e;
       run.max_tau_nm[i] = std::max(run.max_tau_nm[i], std::abs(tau[i]));
+      if (t >= 1.0) run.max_tau_settled_nm[i] = std::max(run.max_tau_settled_nm[i], std::abs(tau[i]));
     }
     plant.cycle(opt.period_s, opt.substeps, tau);
     if (!rigid.position().allFinite()) {

@@ -22,6 +22,7 @@ struct TrackingRun {
   std::string condition;
   std::vector<double> mse_rad2;      ///< per joint, over the whole run
   std::vector<double> max_tau_nm;    ///< per joint
+  std::vector<double> max_tau_settled_nm;  ///< per joint, after the first second (start transient excluded)
   bool finite = true;                ///< false if the run diverged
   // Time series when recorded: t, then per joint reference and actual position.
   std::vector<double> t_s;

@@ -93,8 +93,13 @@ TEST(Regressors, ReproduceTheInverseDynamicsAtNominalParameters) {
   ext_config.coupling_source[1] = 0;
   ExtendedRegressor ext(arm, ext_config);
   ASSERT_EQ(ext.parameters(), 5);
+  ExtendedRegressorConfig no_scale_config = ext_config;
+  no_scale_config.torque_scale = false;
+  ExtendedRegressor no_scale(arm, no_scale_config);
+  ASSERT_EQ(no_scale.parameters(), 3);
   std::mt19937_64 rng(3);
   RegressorMatrix y;
+  JointVector known;
   ParamVector pi_full, pi_ext;
   full.nominal(pi_full);
   ext.nominal(pi_ext);
@@ -109,14 +114,19 @@ TEST(Regressors, ReproduceTheInverseDynamicsAtNominalParameters) {
     arm.coriolis_matrix(q, qd, c);
     arm.gravity(q, g);
     const JointVector expected = m * a + c * v + g;  // Slotine–Li form
-    full.compute(q, qd, v, a, y);
-    EXPECT_LT((y * pi_full - expected).cwiseAbs().maxCoeff(), 1e-11);
-    ext.compute(q, qd, v, a, y);
-    EXPECT_LT((y * pi_ext - expected).cwiseAbs().maxCoeff(), 1e-11);
+    full.compute(q, qd, v, a, y, known);
+    EXPECT_LT((known + y * pi_full - expected).cwiseAbs().maxCoeff(), 1e-11);
+    ext.compute(q, qd, v, a, y, known);
+    EXPECT_LT((known + y * pi_ext - expected).cwiseAbs().maxCoeff(), 1e-11);
     EXPECT_DOUBLE_EQ(y(1, 4), qd[0]);  // the coupling column
+    no_scale.compute(q, qd, v, a, y, known);
+    ParamVector zero;
+    no_scale.nominal(zero);
+    EXPECT_EQ(zero.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LT((known - expected).cwiseAbs().maxCoeff(), 1e-11);  // the model moves to the known part
     arm.inverse_dynamics(q, qd, a, tau);
-    full.compute(q, qd, qd, a, y);
-    EXPECT_LT((y * pi_full - tau).cwiseAbs().maxCoeff(), 1e-11);
+    full.compute(q, qd, qd, a, y, known);
+    EXPECT_LT((known + y * pi_full - tau).cwiseAbs().maxCoeff(), 1e-11);
   }
 }
 
@@ -212,7 +222,10 @@ TEST(AdaptiveCtc, BadConfigurationIsRejected) {
 
 TEST(RobustCtc, BoundaryLayerMakesTheCorrectionContinuousAndBounded) {
   // With bias-only parameters Y = I, so δπ = ρ r/max(‖r‖, ε): linear inside the layer, norm ρ outside.
-  TwoLinkArm arm;
+  // Without gravity and at rest the known model torque τ₀ is zero, leaving the correction alone.
+  TwoLinkParams weightless;
+  weightless.gravity = 0.0;
+  TwoLinkArm arm(weightless);
   ExtendedRegressorConfig bias_only;
   bias_only.torque_scale = false;
   ExtendedRegressor regressor(arm, bias_only);
