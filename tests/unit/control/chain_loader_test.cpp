@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <random>
+
 #include "control/io/urdf_loader.hpp"
 #include "control/io/yaml_loader.hpp"
 #include "control/models/model_error.hpp"
+#include "control/models/rnea.hpp"
 
 namespace motion::control {
 namespace {
@@ -17,7 +21,8 @@ void expect_same(const ChainModel& a, const ChainModel& b) {
     EXPECT_EQ(a.spec(i).name, b.spec(i).name);
     EXPECT_EQ(a.spec(i).link_name, b.spec(i).link_name);
     EXPECT_EQ(a.type(i), b.type(i));
-    EXPECT_LT((a.origin_rotation(i) - b.origin_rotation(i)).cwiseAbs().maxCoeff(), 1e-15);
+    // URDF stores the origin as a quaternion: its round trip costs a few ulps.
+    EXPECT_LT((a.origin_rotation(i) - b.origin_rotation(i)).cwiseAbs().maxCoeff(), 1e-14);
     EXPECT_LT((a.origin_translation(i) - b.origin_translation(i)).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((a.axis(i) - b.axis(i)).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_DOUBLE_EQ(a.mass(i), b.mass(i));
@@ -30,6 +35,26 @@ void expect_same(const ChainModel& a, const ChainModel& b) {
 
 TEST(ChainLoaders, UrdfAndYamlGiveTheSameTwoLinkModel) {
   expect_same(load_urdf(kDir + "/two_link.urdf"), load_chain_yaml(kDir + "/two_link.yaml"));
+}
+
+TEST(ChainLoaders, UrdfAndYamlGiveTheSameSixAxisModelAndDynamics) {
+  const ChainModel urdf = load_urdf(kDir + "/ur5.urdf");
+  const ChainModel yaml = load_chain_yaml(kDir + "/ur5.yaml");
+  expect_same(urdf, yaml);
+  ChainData du(urdf), dy(yaml);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  JointVector q(6), qd(6), qdd(6), tu, ty;
+  for (int k = 0; k < 100; ++k) {
+    for (int i = 0; i < 6; ++i) {
+      q[i] = u(rng);
+      qd[i] = u(rng);
+      qdd[i] = u(rng);
+    }
+    rnea(urdf, du, q, qd, qdd, tu);
+    rnea(yaml, dy, q, qd, qdd, ty);
+    EXPECT_LT((tu - ty).cwiseAbs().maxCoeff(), 1e-11);
+  }
 }
 
 TEST(ChainLoaders, ShippedSixAxisArmLoads) {
