@@ -15,6 +15,7 @@
 #include "control/models/gravity.hpp"
 #include "control/models/kinematics.hpp"
 #include "control/models/rnea.hpp"
+#include "control/plants/chain_plant.hpp"
 #include "control/plants/rigid_plant.hpp"
 #include "control/trajectory/synchronized_move.hpp"
 #include "control/trajectory/waypoint_path.hpp"
@@ -43,6 +44,8 @@ TEST(ZeroAllocation, EveryChainAlgorithm) {
   ChainData data(model);
   ForwardDynamics fd(model);
   ChainDynamics dyn(model);
+  ChainPlant plant(model, JointFriction{});
+  plant.reset(JointVector::Zero(6), JointVector::Zero(6));
   std::mt19937_64 rng(1);
   const JointVector q = test::random_vector(rng, 6, 2.0), qd = test::random_vector(rng, 6, 2.0);
   const JointVector qdd = test::random_vector(rng, 6, 2.0);
@@ -66,6 +69,7 @@ TEST(ZeroAllocation, EveryChainAlgorithm) {
     dyn.coriolis_matrix(q, qd, c);
     dyn.gravity(q, g);
     sink += dyn.energy(q, qd);
+    plant.step(1e-3, tau);
   }
   EXPECT_EQ(trap.count_at_end(), 0U);
   (void)sink;

@@ -10,6 +10,7 @@
 #include "control/models/gravity.hpp"
 #include "control/models/kinematics.hpp"
 #include "control/models/rnea.hpp"
+#include "control/plants/chain_plant.hpp"
 #include "control/plants/rigid_plant.hpp"
 
 namespace motion::control {
@@ -163,6 +164,34 @@ TEST(ChainDynamics, FreeMotionConservesEnergy) {
   }
   // RK4's drift at this step is far below 1e-6 of the energy scale; a wrong C or g is not.
   EXPECT_LT(worst, 1e-6 * std::max(1.0, std::abs(e0)));
+}
+
+TEST(ChainPlant, FollowsTheSamePathAsTheRigidPlantOnMCgAndConservesEnergy) {
+  // Two forward-dynamics routes (CRBA + RNEA bias, versus M, C and g separately) under the same
+  // torques and friction.
+  JointFriction friction;
+  for (auto& f : friction.joint) f = {0.5, 0.8, 0.1, 0.2, 0.02};
+  const ChainModel model = ur5();
+  ChainPlant chain_plant(model, friction);
+  ChainDynamics dyn(model);
+  RigidPlant rigid(dyn, friction);
+  std::mt19937_64 rng(14);
+  const JointVector q0 = random_vector(rng, 6, 1.5), v0 = random_vector(rng, 6, 1.0);
+  chain_plant.reset(q0, v0);
+  rigid.reset(q0, v0);
+  for (int k = 0; k < 2000; ++k) {
+    const JointVector tau = random_vector(rng, 6, 20.0);
+    chain_plant.step(1e-3, tau);
+    rigid.step(1e-3, tau);
+  }
+  EXPECT_LT((chain_plant.position() - rigid.position()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((chain_plant.velocity() - rigid.velocity()).cwiseAbs().maxCoeff(), 1e-9);
+
+  ChainPlant free_plant(model, JointFriction{});
+  free_plant.reset(q0, v0);
+  const double e0 = free_plant.energy();
+  for (int k = 0; k < 10000; ++k) free_plant.step(2e-4, JointVector::Zero(6));
+  EXPECT_LT(std::abs(free_plant.energy() - e0), 1e-6 * std::max(1.0, std::abs(e0)));
 }
 
 TEST(ChainKinematics, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
