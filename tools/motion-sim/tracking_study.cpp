@@ -154,7 +154,7 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
       const double m = m0(i, i);
       c.axis[i].kp = m * wn * wn;
       c.axis[i].kd = 2.0 * m * wn;
-      c.axis[i].ki = 0.2 * m * wn * wn * wn / 10.0;
+      c.axis[i].ki = 0.02 * m * wn * wn * wn;  // a slow integral, well below the PD corner
     }
     law = std::make_unique<control::PidController>(kJoints, c, &model);
   } else if (law_name == "ctc") {
