@@ -1,3 +1,6 @@
 motion_test(control_flexible_test LABELS unit flexible
-  SOURCES elastic_arm_test.cpp flexible_plant_test.cpp
+  SOURCES elastic_arm_test.cpp flexible_plant_test.cpp flexible_laws_test.cpp
   LIBS motion_control)
+motion_test(control_flexible_alloc_test LABELS unit flexible
+  SOURCES flexible_alloc_test.cpp
+  LIBS motion_control motion_alloc_trap)

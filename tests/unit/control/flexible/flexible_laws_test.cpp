@@ -1,0 +1,221 @@
+// The elastic-joint laws on the study's scenario: tracking on the stiff arm, and the physics the
+// comparison must show, each computed from runs; the gain rules against their closed forms;
+// and the real nonlinear loop against the poles the rules place.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <map>
+
+#include <Eigen/Eigenvalues>
+
+#include "control/flexible/flexible_gains.hpp"
+#include "control/flexible/flexible_plant.hpp"
+#include "control/flexible/flexible_reference.hpp"
+#include "control/flexible/flexible_scenario.hpp"
+
+namespace motion::control {
+namespace {
+
+constexpr LawKind kFiveLaws[] = {LawKind::kSgc, LawKind::kSpm, LawKind::kPba, LawKind::kBcd, LawKind::kEgc};
+
+// Variance of each joint's reference over the same samples the MSE uses.
+Vec2 trajectory_variance(const ScenarioConfig& cfg) {
+  JointVector q0 = JointVector::Zero(2), q1(2);
+  q1 << cfg.goal_rad[0], cfg.goal_rad[1];
+  QuinticTrajectory traj;
+  traj.plan(q0, q1, cfg.duration_s);
+  const long n = std::lround(cfg.duration_s / cfg.control_period_s);
+  Vec2 sum = Vec2::Zero(), sum_sq = Vec2::Zero();
+  FlexibleReference r;
+  for (long k = 0; k <= n; ++k) {
+    sample_flexible_reference(traj, static_cast<double>(k) * cfg.control_period_s, r);
+    sum += r.q;
+    sum_sq += r.q.cwiseAbs2();
+  }
+  const double count = static_cast<double>(n + 1);
+  return sum_sq / count - (sum / count).cwiseAbs2();
+}
+
+ScenarioResult run(LawKind law, double k) {
+  ScenarioConfig cfg;
+  cfg.stiffness_nm_per_rad = k;
+  return run_scenario(law, cfg);
+}
+
+TEST(FlexibleLaws, EveryLawTracksTheStiffArm) {
+  ScenarioConfig cfg;
+  cfg.stiffness_nm_per_rad = 1e4;
+  const Vec2 var = trajectory_variance(cfg);
+  for (LawKind law : kFiveLaws) {
+    const ScenarioResult r = run_scenario(law, cfg);
+    SCOPED_TRACE(law_name(law));
+    EXPECT_FALSE(r.diverged);
+    // RMS error below ~3 % of the motion's own spread, on both joints.
+    EXPECT_LT(r.mse[0], 1e-3 * var[0]);
+    EXPECT_LT(r.mse[1], 1e-3 * var[1]);
+    EXPECT_LE(r.max_torque_nm, cfg.torque_limit_nm);
+  }
+}
+
+TEST(FlexibleLaws, RigidComputedTorqueLosesStabilityOnTheSoftArm) {
+  // Closing a rigid design on the link through a spring leaves the elastic mode undamped
+  // (the s³ coefficient of its linearised loop is zero); at K = 200 it must blow up.
+  EXPECT_TRUE(run(LawKind::kRigidCtc, 200.0).diverged);
+  EXPECT_TRUE(run(LawKind::kRigidCtc, 1000.0).diverged);
+  // The elastic laws do not, at the same stiffness and torque limit.
+  for (LawKind law : kFiveLaws) EXPECT_FALSE(run(law, 200.0).diverged) << law_name(law);
+}
+
+class FlexibleStudy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    for (LawKind law : kFiveLaws) {
+      for (double k : {200.0, 1000.0, 10000.0}) results_[{law, k}] = run(law, k);
+    }
+  }
+  static const ScenarioResult& at(LawKind law, double k) { return results_.at({law, k}); }
+  static std::map<std::pair<LawKind, double>, ScenarioResult> results_;
+};
+std::map<std::pair<LawKind, double>, ScenarioResult> FlexibleStudy::results_;
+
+TEST_F(FlexibleStudy, ErrorFallsAsStiffnessRises) {
+  // Below one count of a 19-bit encoder an error is not observable on the robot; there the exact
+  // laws sit at the sampling floor, which a stiffer joint (less filtering of the zero-order
+  // hold's ripple) raises. Above it the elastic error must fall with stiffness on both joints.
+  const double observable = std::pow(2.0 * M_PI / 524288.0, 2);
+  for (LawKind law : kFiveLaws) {
+    SCOPED_TRACE(law_name(law));
+    for (int j = 0; j < 2; ++j) {
+      if (std::max(at(law, 200.0).mse[j], at(law, 10000.0).mse[j]) < observable) continue;
+      EXPECT_GT(at(law, 200.0).mse[j], at(law, 10000.0).mse[j]) << "joint " << j + 1;
+    }
+    // Joint 1 carries the load and dominates; it and the total fall at every step.
+    EXPECT_GT(at(law, 200.0).mse[0], at(law, 1000.0).mse[0]);
+    EXPECT_GT(at(law, 1000.0).mse[0], at(law, 10000.0).mse[0]);
+    EXPECT_GT(at(law, 200.0).mse.sum(), at(law, 1000.0).mse.sum());
+    EXPECT_GT(at(law, 1000.0).mse.sum(), at(law, 10000.0).mse.sum());
+  }
+}
+
+TEST_F(FlexibleStudy, FullStateLawsBeatMotorSideOnlyLaws) {
+  for (double k : {200.0, 1000.0, 10000.0}) {
+    for (int j = 0; j < 2; ++j) {
+      const double full = std::max(at(LawKind::kPba, k).mse[j], at(LawKind::kBcd, k).mse[j]);
+      const double motor_only = std::min(at(LawKind::kSgc, k).mse[j], at(LawKind::kEgc, k).mse[j]);
+      EXPECT_LT(full, motor_only) << "K = " << k << " joint " << j + 1;
+    }
+  }
+}
+
+TEST_F(FlexibleStudy, NoLawReliesOnTorqueBeyondTheLimit) {
+  for (const auto& [key, r] : results_) EXPECT_LE(r.max_torque_nm, 200.0) << law_name(key.first);
+}
+
+// ---- gain rules against their closed forms --------------------------------------------------
+
+std::array<double, 5> quad_pole(double w) { return {1.0, 4 * w, 6 * w * w, 4 * w * w * w, w * w * w * w}; }
+
+void expect_poly(const std::array<double, 5>& got, const std::array<double, 5>& want) {
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(got[i], want[i], 1e-9 * std::abs(want[i]) + 1e-9) << "coefficient " << i;
+}
+
+TEST(FlexibleGains, PbaAndSpmPlaceTheLinearisedPolesAtMinusOmega) {
+  for (double k : {200.0, 1000.0, 10000.0}) {
+    ElasticArmParams p;
+    p.k1 = p.k2 = k;
+    const ElasticArm arm(p);
+    const auto n = nominal_joints(arm, 1e-3);
+    const PbaGains pba = pba_gains(arm, 1e-3);
+    const SpmGains spm = spm_gains(arm, 1e-3);
+    for (int i = 0; i < 2; ++i) {
+      const JointNominal& j = n[static_cast<std::size_t>(i)];
+      // Pba: (s² + Kd s + Kp + k/b)(s² + c s + d) − k²/(b Jθ).
+      const double a = pba.kd[i], b = pba.kp[i] + j.k / j.b;
+      const double c = pba.d_theta[i] / pba.j_theta[i], d = (pba.k_theta[i] + j.k) / pba.j_theta[i];
+      const double eps = j.k * j.k / (j.b * pba.j_theta[i]);
+      expect_poly({1.0, a + c, b + d + a * c, a * d + b * c, b * d - eps}, quad_pole(j.omega));
+      // Spm: s⁴ + (Dτ k/j) s³ + Λ (s² + Kd s + Kp), Λ = k (b + j + Kpτ b)/(j b).
+      const double lam = j.k * (j.b + j.j + spm.kp_tau[i] * j.b) / (j.j * j.b);
+      expect_poly({1.0, spm.kd_tau[i] * j.k / j.j, lam, lam * spm.kd[i], lam * spm.kp[i]}, quad_pole(j.omega));
+    }
+  }
+}
+
+double motor_pd_decay(const JointNominal& n, double kp, double kd) {
+  Eigen::Matrix4d comp = Eigen::Matrix4d::Zero();
+  const double a4 = n.j * n.b;
+  comp(0, 0) = -n.b * kd / a4;
+  comp(0, 1) = -(n.b * (kp + n.k) + n.j * n.k) / a4;
+  comp(0, 2) = -n.k * kd / a4;
+  comp(0, 3) = -n.k * kp / a4;
+  comp(1, 0) = comp(2, 1) = comp(3, 2) = 1.0;
+  const Eigen::Vector4cd r = comp.eigenvalues();
+  double rate = 1e300;
+  for (int i = 0; i < 4; ++i) rate = std::min(rate, -r[i].real());
+  return rate;
+}
+
+TEST(FlexibleGains, MotorPdGainsMaximiseTheDecayRate) {
+  for (double k : {200.0, 10000.0}) {
+    ElasticArmParams p;
+    p.k1 = p.k2 = k;
+    const ElasticArm arm(p);
+    const auto n = nominal_joints(arm, 1e-3);
+    const MotorPdGains g = motor_pd_gains(arm, 1e-3);
+    for (int i = 0; i < 2; ++i) {
+      const JointNominal& j = n[static_cast<std::size_t>(i)];
+      const double best = motor_pd_decay(j, g.kp[i], g.kd[i]);
+      EXPECT_GT(best, 0.0);
+      EXPECT_NEAR(best, g.decay_rate[i], 1e-9 * best);
+      for (double fp : {0.9, 1.0, 1.1}) {
+        for (double fd : {0.9, 1.0, 1.1}) {
+          EXPECT_LE(motor_pd_decay(j, fp * g.kp[i], fd * g.kd[i]), best * (1.0 + 1e-6));
+        }
+      }
+    }
+  }
+}
+
+// ---- the nonlinear loop decays as the placed poles say ------------------------------------
+
+// A set-point 0.01 rad away from a resting arm; the slowest placed pole is −ω_min (Bcd: real
+// part −ω_min). After ω_min t = 20 a quadruple pole leaves (1 + 20 + 200 + 1333) e^{−20} ≈ 3e-6
+// of the initial error; the bound allows for the nonlinearity and the sampling.
+TEST(FlexibleLaws, FullStateLawsDecayAtThePlacedRate) {
+  for (LawKind law : {LawKind::kSpm, LawKind::kPba, LawKind::kBcd}) {
+    ElasticArmParams p;
+    p.k1 = p.k2 = 1000.0;
+    FlexibleTwoLinkPlant plant(p);
+    const ElasticArm& arm = plant.model();
+    auto ctl = make_law(law, arm, 1e-3, 200.0);
+    const auto n = nominal_joints(arm, 1e-3);
+    const double w_min = std::min(n[0].omega, n[1].omega);
+    FlexibleReference ref;
+    ref.q = Vec2(0.3, -0.5);
+    plant.reset_link(ref.q + Vec2(0.01, 0.01), Vec2::Zero());
+    const long cycles = std::lround(20.0 / w_min / 1e-3);
+    Vec2 tau = Vec2::Zero();
+    JointVector tj(2);
+    for (long c = 0; c < cycles; ++c) {
+      FlexibleState x;
+      const LinkDerivatives d = arm.link_derivatives(plant.link_position(), plant.link_velocity(),
+                                                     plant.motor_position(), plant.motor_velocity(), tau);
+      x.theta = plant.motor_position();
+      x.theta_d = plant.motor_velocity();
+      x.q = plant.link_position();
+      x.qd = plant.link_velocity();
+      x.qdd = d.qdd;
+      x.q3 = d.q3;
+      x.tau_el = plant.elastic_torque();
+      x.tau_el_d = plant.elastic_torque_rate();
+      ctl->update(ref, x, tau);
+      tj << tau[0], tau[1];
+      plant.step(1e-3, tj);
+    }
+    EXPECT_LT((plant.link_position() - ref.q).cwiseAbs().maxCoeff(), 1e-4 * 0.01) << law_name(law);
+  }
+}
+
+}  // namespace
+}  // namespace motion::control
