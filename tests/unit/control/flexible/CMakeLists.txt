@@ -1,6 +1,6 @@
-motion_test(control_flexible_test LABELS unit flexible
+motion_test(control_flexible_test LABELS unit
   SOURCES elastic_arm_test.cpp flexible_plant_test.cpp flexible_laws_test.cpp
   LIBS motion_control)
-motion_test(control_flexible_alloc_test LABELS unit flexible
+motion_test(control_flexible_alloc_test LABELS unit
   SOURCES flexible_alloc_test.cpp
   LIBS motion_control motion_alloc_trap)
