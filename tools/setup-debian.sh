@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen openssl
-  liborocos-kdl-dev liburdfdom-dev libsystemd-dev
+  liborocos-kdl-dev liburdfdom-dev libsystemd-dev systemd
   rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox
   clang-14 libclang-rt-14-dev
 )
