@@ -23,6 +23,10 @@ struct RtConfig {
   bool enforce = false;           ///< refuse to start if any RT set-up step is refused
   int overrun_limit = 10;         ///< K overruns in a row → group stop
   int stack_prefault_kib = 512;
+  int ready_after_cycles = 100;   ///< clean cycles (no overrun, every bus ok) before READY=1
+  /// TEST HOOK, never for production: the RT loop blocks after this many cycles (0 = off), so
+  /// tests can check that a stalled loop stops feeding the systemd watchdog.
+  std::int64_t test_stall_after_cycles = 0;
 };
 
 struct LogConfig {
@@ -45,7 +49,10 @@ struct AxisConfig {
   double jerk_limit_rad_s3 = 100.0;
   double position_min_rad = -6.3;
   double position_max_rad = 6.3;
-  double following_error_limit_rad = 0.2;   ///< |q_ref − q| above this → axis fault
+  double following_error_limit_rad = 0.2;   ///< |q_ref − q| above base + k·|v_ref| → axis fault
+  double following_error_velocity_gain_s = 0.0;  ///< k of that limit (s): allowance grows with speed
+  double velocity_fault_rad_s = 0.0;        ///< |v| above this → axis fault; default 1.5 × velocity limit
+  double drive_rated_torque_nm = 0.0;       ///< the drive's rating; default torque_limit_nm
   double encoder_counts_per_rev = 131072.0;
   double initial_position_rad = 0.0;        ///< simulated plant's start
   FrictionConfig friction;                  ///< simulated plant's true friction
@@ -56,6 +63,7 @@ struct BusConfig {
   std::string backend = "sim";        ///< sim
   std::string plant = "rigid_2link";  ///< sim plant: rigid_2link
   int substeps = 10;                  ///< RK4 steps per cycle
+  std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order
 };
 
@@ -91,6 +99,17 @@ struct ProgramConfig {
   bool repeat = true;
 };
 
+/// The flight recorder: the last `cycles` cycles of every axis, dumped as CSV on a fault.
+struct RecorderConfig {
+  int cycles = 1000;
+  std::string directory;  ///< empty: $STATE_DIRECTORY (systemd), else /var/lib/motiond
+};
+
+/// E-stop inputs besides SIGUSR1 and the command: a file whose presence means "stop".
+struct EStopConfig {
+  std::string input_file;  ///< empty: no file input
+};
+
 struct Config {
   std::string source;  ///< file name, or "<embedded default>"
   std::string clock = "real";  ///< real, sim
@@ -100,6 +119,8 @@ struct Config {
   std::vector<BusConfig> buses;
   std::vector<GroupConfig> groups;
   ProgramConfig program;
+  RecorderConfig recorder;
+  EStopConfig estop;
 };
 
 }  // namespace motion::config

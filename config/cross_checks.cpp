@@ -59,6 +59,43 @@ void check_rt(const Config& c, Diagnostics& d) {
   }
 }
 
+/// Limits against what the drive can do: a torque limit above the drive's rating would be
+/// silently clipped by the drive, and an overspeed fault below the velocity limit would trip
+/// on every planned move.
+void check_axis_ratings(const Config& c, Diagnostics& d) {
+  for (std::size_t i = 0; i < c.axes.size(); ++i) {
+    const AxisConfig& a = c.axes[i];
+    const std::string base = index_path("axes", i) + ".";
+    if (!d.failed(base + "torque_limit_nm") && !d.failed(base + "drive_rated_torque_nm") &&
+        a.torque_limit_nm > a.drive_rated_torque_nm) {
+      d.error(d.where(base + "torque_limit_nm"), base + "torque_limit_nm",
+              "must not exceed drive_rated_torque_nm (" + format_number(a.drive_rated_torque_nm) +
+                  "), got " + format_number(a.torque_limit_nm) +
+                  "; lower the limit or fix the drive rating");
+    }
+    if (!d.failed(base + "velocity_limit_rad_s") && !d.failed(base + "velocity_fault_rad_s") &&
+        a.velocity_fault_rad_s < a.velocity_limit_rad_s) {
+      d.error(d.where(base + "velocity_fault_rad_s"), base + "velocity_fault_rad_s",
+              "must be at least velocity_limit_rad_s (" + format_number(a.velocity_limit_rad_s) +
+                  "), got " + format_number(a.velocity_fault_rad_s) +
+                  "; every planned move would trip it");
+    }
+  }
+}
+
+/// motiond sends one SYNC per cycle, so a bus's SYNC period is the loop period.
+void check_sync(const Config& c, Diagnostics& d) {
+  if (d.failed("rt.period_us")) return;
+  for (std::size_t b = 0; b < c.buses.size(); ++b) {
+    const std::string path = index_path("buses", b) + ".sync_period_us";
+    if (d.failed(path) || c.buses[b].sync_period_us == c.rt.period_us) continue;
+    d.error(d.where(path), path,
+            "must equal rt.period_us (" + format_number(c.rt.period_us) + "), got " +
+                format_number(c.buses[b].sync_period_us) +
+                "; motiond sends one SYNC per cycle, so change rt.period_us or drop this key");
+  }
+}
+
 /// Who claimed an axis first, so a second claim can point back at it.
 struct Claim {
   std::string owner;
@@ -206,6 +243,8 @@ void cross_check(const Config& config, Diagnostics& d) {
   axes.collect(config.axes, "axes", "axis", d);
   buses.collect(config.buses, "buses", "bus", d);
   groups.collect(config.groups, "groups", "group", d);
+  check_axis_ratings(config, d);
+  check_sync(config, d);
   check_buses(config, axes, d);
   check_groups(config, axes, d);
   check_program(config, axes, groups, d);

@@ -55,6 +55,8 @@ std::string canonical_text(const Config& c) {
   k.put("rt.enforce", c.rt.enforce);
   k.put("rt.overrun_limit", c.rt.overrun_limit);
   k.put("rt.stack_prefault_kib", c.rt.stack_prefault_kib);
+  k.put("rt.ready_after_cycles", c.rt.ready_after_cycles);
+  k.put("rt.test_stall_after_cycles", c.rt.test_stall_after_cycles);
   k.put_string("log.level", c.log.level);
   k.put("log.status_interval_s", c.log.status_interval_s);
   k.put("axes.size", static_cast<std::int64_t>(c.axes.size()));
@@ -69,6 +71,9 @@ std::string canonical_text(const Config& c) {
     k.put(p + "position_min_rad", a.position_min_rad);
     k.put(p + "position_max_rad", a.position_max_rad);
     k.put(p + "following_error_limit_rad", a.following_error_limit_rad);
+    k.put(p + "following_error_velocity_gain_s", a.following_error_velocity_gain_s);
+    k.put(p + "velocity_fault_rad_s", a.velocity_fault_rad_s);
+    k.put(p + "drive_rated_torque_nm", a.drive_rated_torque_nm);
     k.put(p + "encoder_counts_per_rev", a.encoder_counts_per_rev);
     k.put(p + "initial_position_rad", a.initial_position_rad);
     k.put(p + "friction.coulomb_nm", a.friction.coulomb_nm);
@@ -84,6 +89,7 @@ std::string canonical_text(const Config& c) {
     k.put_string(p + "backend", b.backend);
     k.put_string(p + "plant", b.plant);
     k.put(p + "substeps", b.substeps);
+    k.put(p + "sync_period_us", b.sync_period_us);
     k.put_names(p + "axes", b.axes);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));
@@ -118,6 +124,9 @@ std::string canonical_text(const Config& c) {
   k.put("program.move_time_s", pr.move_time_s);
   k.put("program.dwell_s", pr.dwell_s);
   k.put("program.repeat", pr.repeat);
+  k.put("recorder.cycles", c.recorder.cycles);
+  k.put_string("recorder.directory", c.recorder.directory);
+  k.put_string("estop.input_file", c.estop.input_file);
   return k.take();
 }
 

@@ -27,6 +27,9 @@ constexpr int kMaxPriority = 99;
 constexpr int kMaxCpu = 1023;                   // CPU_SETSIZE − 1
 constexpr int kMaxStackPrefaultKib = 64 * 1024;
 constexpr int kMaxSubsteps = 1000;
+constexpr int kMaxReadyCycles = 1'000'000;
+constexpr int kMaxRecorderCycles = 100'000;  // 8 axes × 100k cycles stays a few tens of MB
+constexpr double kDefaultVelocityFaultFactor = 1.5;
 
 void read_rt(MapReader& m, RtConfig& rt) {
   m.optional("period_us", rt.period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
@@ -37,7 +40,16 @@ void read_rt(MapReader& m, RtConfig& rt) {
   m.optional("enforce", rt.enforce);
   m.optional("overrun_limit", rt.overrun_limit, at_least(1));
   m.optional("stack_prefault_kib", rt.stack_prefault_kib, in_range(0, kMaxStackPrefaultKib));
+  m.optional("ready_after_cycles", rt.ready_after_cycles, in_range(1, kMaxReadyCycles));
+  m.optional("test_stall_after_cycles", rt.test_stall_after_cycles, at_least<std::int64_t>(0));
 }
+
+void read_recorder(MapReader& m, RecorderConfig& r) {
+  m.optional("cycles", r.cycles, in_range(1, kMaxRecorderCycles));
+  m.optional("directory", r.directory, non_empty());
+}
+
+void read_estop(MapReader& m, EStopConfig& e) { m.optional("input_file", e.input_file, non_empty()); }
 
 void read_log(MapReader& m, LogConfig& log) {
   m.optional("level", log.level, one_of(choices::kLogLevels));
@@ -60,6 +72,13 @@ void read_axis(MapReader& m, AxisConfig& a) {
   const bool have_min = m.required("position_min_rad", a.position_min_rad);
   const bool have_max = m.required("position_max_rad", a.position_max_rad);
   m.optional("following_error_limit_rad", a.following_error_limit_rad, positive());
+  m.optional("following_error_velocity_gain_s", a.following_error_velocity_gain_s, non_negative());
+  if (!m.optional("velocity_fault_rad_s", a.velocity_fault_rad_s, positive())) {
+    a.velocity_fault_rad_s = kDefaultVelocityFaultFactor * a.velocity_limit_rad_s;
+  }
+  if (!m.optional("drive_rated_torque_nm", a.drive_rated_torque_nm, positive())) {
+    a.drive_rated_torque_nm = a.torque_limit_nm;
+  }
   m.optional("encoder_counts_per_rev", a.encoder_counts_per_rev, positive());
   const bool have_initial = m.optional("initial_position_rad", a.initial_position_rad);
   m.map("friction", Need::kOptional, [&a](MapReader& f) { read_friction(f, a.friction); });
@@ -87,6 +106,7 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("backend", b.backend, one_of(choices::kBackends));
   m.optional("plant", b.plant, one_of(plants));
   m.optional("substeps", b.substeps, in_range(1, kMaxSubsteps));
+  m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
   m.required("axes", b.axes, min_items<std::string>(1));
 }
 
@@ -151,6 +171,11 @@ Config read_config(const YAML::Node& root, Diagnostics& diag) {
   if (!top.map("program", Need::kOptional,
                [&config](MapReader& m) { read_program(m, config.program); })) {
     config.program.enabled = false;
+  }
+  top.map("recorder", Need::kOptional, [&config](MapReader& m) { read_recorder(m, config.recorder); });
+  top.map("estop", Need::kOptional, [&config](MapReader& m) { read_estop(m, config.estop); });
+  for (auto& b : config.buses) {
+    if (b.sync_period_us == 0) b.sync_period_us = config.rt.period_us;
   }
   top.finish();
   return config;
