@@ -116,6 +116,8 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       l.jerk_rad_s3 = a.jerk_limit_rad_s3;
       l.torque_nm = a.torque_limit_nm;
       l.following_error_rad = a.following_error_limit_rad;
+      l.following_error_velocity_gain_s = a.following_error_velocity_gain_s;
+      l.velocity_fault_rad_s = a.velocity_fault_rad_s;
       pid.torque_limit_nm[static_cast<Eigen::Index>(i)] = a.torque_limit_nm;
       if (i < g.pid.gains.size()) {
         pid.axis[i] = {g.pid.gains[i].kp, g.pid.gains[i].ki, g.pid.gains[i].kd, g.pid.gains[i].kaw};

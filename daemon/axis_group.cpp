@@ -113,6 +113,9 @@ void AxisGroup::read_feedback(const rt::CycleTiming& timing) noexcept {
   const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params_.velocity_filter_hz * dt);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double q = feedback_[i]->position_rad;
+    // A non-finite sample never enters the estimate: the last good one is held while
+    // check_safety stops the group in this same cycle.
+    if (!std::isfinite(q) || !std::isfinite(feedback_[i]->velocity_rad_s)) continue;
     state_estimate_.position[i] = q;
     if (have_previous_ && feedback_[i]->fresh) {
       // Filtered difference: a first-order low-pass on (q_k − q_{k−1}) / T.
@@ -154,8 +157,14 @@ bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, driv
                    fb.position_rad < lim.position_min_rad ? lim.position_min_rad : lim.position_max_rad, events);
       }
       const double err = std::abs(reference_.position[i] - fb.position_rad);
-      if (err > lim.following_error_rad && !(state_ == GroupState::kStopping && after_stop_ == GroupState::kFault)) {
-        fault_stop(EventCode::kFollowingError, axis, err, lim.following_error_rad, events);
+      const double err_limit = lim.following_error_rad + lim.following_error_velocity_gain_s * std::abs(reference_.velocity[i]);
+      const bool fault_ramp = state_ == GroupState::kStopping && after_stop_ == GroupState::kFault;
+      if (err > err_limit && !fault_ramp) {
+        fault_stop(EventCode::kFollowingError, axis, err, err_limit, events);
+      }
+      const double speed = std::abs(state_estimate_.velocity[i]);
+      if (speed > lim.velocity_fault_rad_s && !fault_ramp) {
+        fault_stop(EventCode::kVelocityLimit, axis, speed, lim.velocity_fault_rad_s, events);
       }
     }
   }
@@ -266,6 +275,13 @@ void AxisGroup::compute_torque(const rt::CycleTiming& timing, drivers::EventSink
     fault_stop(EventCode::kNonFinite, -1, 0.0, 0.0, events);
     return;
   }
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    const bool at_limit = std::abs(tau_[i]) >= torque_limit_[i];
+    if (at_limit && !saturated_[i]) {
+      events.post(Severity::kWarning, EventCode::kTorqueSaturated, static_cast<int>(i), tau_[i], torque_limit_[i]);
+    }
+    saturated_[i] = at_limit;
+  }
   control::clip_torque(tau_, torque_limit_);  // the law clips too; this is the group's own guard
   if (state_ == GroupState::kShutdown) {
     tau_ *= torque_scale_;
@@ -306,9 +322,12 @@ void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
     }
     cmd.controlword = cw;
     cmd.mode = drivers::OperatingMode::kCyclicSyncTorque;
-    cmd.target_torque_nm = tau_[i];  // a drive applies it only in Operation Enabled
-    cmd.target_position_rad = reference_.position[i];
-    cmd.target_velocity_rad_s = reference_.velocity[i];
+    // Last guard before the bus: nothing non-finite ever reaches a drive. A bad torque becomes
+    // zero, a bad target the measured position (hold).
+    const double hold = std::isfinite(state_estimate_.position[i]) ? state_estimate_.position[i] : 0.0;
+    cmd.target_torque_nm = std::isfinite(tau_[i]) ? tau_[i] : 0.0;  // applied only in Operation Enabled
+    cmd.target_position_rad = std::isfinite(reference_.position[i]) ? reference_.position[i] : hold;
+    cmd.target_velocity_rad_s = std::isfinite(reference_.velocity[i]) ? reference_.velocity[i] : 0.0;
   }
   if (fault_reset_cycles_ > 0) --fault_reset_cycles_;
 }

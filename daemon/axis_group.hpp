@@ -23,7 +23,9 @@ struct AxisLimits {
   double acceleration_rad_s2 = 1.0;  ///< also the quick-stop deceleration
   double jerk_rad_s3 = 10.0;
   double torque_nm = 1.0;
-  double following_error_rad = 0.1;
+  double following_error_rad = 0.1;            ///< base of the following-error limit
+  double following_error_velocity_gain_s = 0.0; ///< limit = base + k·|v_ref| (s)
+  double velocity_fault_rad_s = 1e9;            ///< |v| above this → axis fault
 };
 
 inline constexpr std::size_t kMaxWaypoints = 16;
@@ -129,6 +131,7 @@ class AxisGroup {
 
   std::array<std::uint32_t, drivers::kMaxAxes> stale_cycles_{};
   std::array<bool, drivers::kMaxAxes> drive_faulted_{};
+  std::array<bool, drivers::kMaxAxes> saturated_{};  ///< torque at its limit last cycle (warn on the edge)
   std::array<double, drivers::kMaxAxes> error_sq_sum_{};
   std::uint64_t tracked_cycles_ = 0;
   double max_following_error_ = 0.0;

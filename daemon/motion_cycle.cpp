@@ -27,9 +27,14 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
 
   const rt::Nanos t0 = rt::monotonic_now();
   bool bus_fault = false;
+  bool buses_ok = true;
   for (std::size_t i = 0; i < buses_.size(); ++i) {
-    bus_fault = buses_[i]->receive(timing.t_k, images_[i], events_) == drivers::BusStatus::kFault || bus_fault;
+    const drivers::BusStatus status = buses_[i]->receive(timing.t_k, images_[i], events_);
+    bus_fault = status == drivers::BusStatus::kFault || bus_fault;
+    buses_ok = buses_ok && status == drivers::BusStatus::kOk;
   }
+  const bool clean = buses_ok && timing.consecutive_overruns == 0;
+  clean_cycles_.store(clean ? clean_cycles_.load(std::memory_order_relaxed) + 1 : 0, std::memory_order_relaxed);
   const rt::Nanos t1 = rt::monotonic_now();
 
   if (timing.shutdown_requested && !shutdown_sent_) {
@@ -53,6 +58,7 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
   for (auto& g : groups_) {
     g->fill_sample(timing, sample_);
     samples_->try_push(sample_);  // a full ring drops and counts; the cycle never waits
+    if (recorder_ != nullptr) recorder_->record(sample_);
   }
   phases.ns[static_cast<std::size_t>(rt::Phase::kReceive)] = t1 - t0;
   phases.ns[static_cast<std::size_t>(rt::Phase::kControl)] = t2 - t1;

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
 #include "daemon/axis_group.hpp"
 #include "daemon/cycle_sample.hpp"
 #include "daemon/event_queue.hpp"
+#include "daemon/flight_recorder.hpp"
 #include "daemon/group_command.hpp"
 #include "drivers/bus.hpp"
 #include "rt/cycle_loop.hpp"
@@ -42,6 +44,11 @@ class MotionCycle final : public rt::CycleTask {
   CommandQueue& commands() noexcept { return *commands_; }
   SampleQueue& samples() noexcept { return *samples_; }
 
+  /// Cycles in a row with no overrun and every bus reporting kOk (readiness for READY=1). Any thread.
+  std::uint64_t clean_cycles() const noexcept { return clean_cycles_.load(std::memory_order_relaxed); }
+  /// Every group's sample of every cycle also goes here (optional; set before activation).
+  void set_recorder(FlightRecorder* recorder) noexcept { recorder_ = recorder; }
+
  private:
   std::vector<std::unique_ptr<drivers::Bus>> buses_;
   std::vector<drivers::ProcessImage> images_;
@@ -51,6 +58,8 @@ class MotionCycle final : public rt::CycleTask {
   std::unique_ptr<SampleQueue> samples_;
   bool shutdown_sent_ = false;
   CycleSample sample_;
+  FlightRecorder* recorder_ = nullptr;
+  std::atomic<std::uint64_t> clean_cycles_{0};  ///< relaxed: a counter, nothing published behind it
 };
 
 }  // namespace motion::daemon

@@ -11,7 +11,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include "config/hash.hpp"
 #include "daemon/assembly.hpp"
+#include "daemon/rt_self_check.hpp"
+#include "daemon/service_link.hpp"
+#include "daemon/stall_hook.hpp"
 #include "daemon/summary.hpp"
 #include "daemon/supervisor.hpp"
 #include "rt/clock.hpp"
@@ -33,6 +37,8 @@ sigset_t stop_signals() {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);   // reload the safe settings (ServiceLink)
+  sigaddset(&set, SIGUSR1);  // e-stop (ServiceLink)
   return set;
 }
 
@@ -60,6 +66,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   const sigset_t signals = stop_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+  spdlog::info("config hash {}", config::config_hash(config));
   const rt::RtSettings settings = rt_settings(config);
   const rt::RtReport process_report = rt::prepare_process(settings);
   log_report(process_report);
@@ -80,11 +87,15 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   std::unique_ptr<rt::Clock> clock;
   if (config.clock == "sim") clock = std::make_unique<rt::SimClock>();
   else clock = std::make_unique<rt::MonotonicClock>();
-  rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), *cycle);
+  StallHook stall(*cycle, static_cast<std::uint64_t>(config.rt.test_stall_after_cycles));
+  const bool stall_hook = config.rt.test_stall_after_cycles > 0;
+  if (stall_hook) spdlog::warn("TEST HOOK rt.test_stall_after_cycles: the loop stalls after {} cycles", config.rt.test_stall_after_cycles);
+  rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), stall_hook ? static_cast<rt::CycleTask&>(stall) : *cycle);
 
   std::vector<std::string> group_names;
   for (const auto& g : config.groups) group_names.push_back(g.name);
   Supervisor supervisor(loop, *cycle, group_names, config.log.status_interval_s);
+  ServiceLink service(config, loop, *cycle, supervisor);
 
   // The RT thread sets itself up, reports, then waits for the go (or the order to give up).
   std::promise<rt::RtReport> report_promise;
@@ -97,8 +108,17 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   });
   const rt::RtReport thread_report = report_future.get();
   log_report(thread_report);
-  if (config.rt.enforce && !thread_report.all_ok()) {
-    spdlog::critical("rt.enforce is on and RT set-up failed: {}", thread_report.failures());
+  const auto self_check = evaluate(read_system_facts(process_report, thread_report),
+                                   {config.rt.cpu, config.rt.lock_memory, config.rt.priority > 0});
+  std::string missing;
+  for (const auto& item : self_check) {
+    if (item.ok) spdlog::info("rt check: {}: {}", item.name, item.detail);
+    else spdlog::warn("rt check: {}: {} (fix: {})", item.name, item.detail, item.fix);
+    if (!item.ok) missing += fmt::format("\n  {}: {}; fix: {}", item.name, item.detail, item.fix);
+  }
+  if (config.rt.enforce && (!thread_report.all_ok() || !missing.empty())) {
+    spdlog::critical("rt.enforce is on and the machine is not ready for real time:{}{}", missing,
+                     thread_report.all_ok() ? std::string{} : "\n  " + thread_report.failures());
     go.store(-1, std::memory_order_release);
     rt_thread.join();
     cycle->deactivate();
@@ -124,13 +144,17 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
       } else {
         spdlog::warn("second signal: stopping now");
         loop.request_stop();
+        stall.release();
       }
     }
+    if (sig == SIGHUP || sig == SIGUSR1) service.on_signal(sig);
     supervisor.poll();
+    service.tick();
     if (loop.finished()) break;
   }
   rt_thread.join();
   supervisor.poll();
+  service.finish();
   cycle->deactivate();
 
   const RunSummary summary = collect(config, loop, *cycle, supervisor);

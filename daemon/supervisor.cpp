@@ -18,7 +18,7 @@ Supervisor::Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, std::vector<std:
   next_status_ = rt::monotonic_now() + status_interval_ns_;
 }
 
-void Supervisor::log_event(const rt::Event& e) const {
+void Supervisor::log_event(const rt::Event& e, const std::string& note) const {
   const char* name = rt::event_name(e.code);
   if (e.code == rt::EventCode::kStateChange) {
     spdlog::info("[cycle {}] group state {} -> {}", e.cycle, group_state_name(static_cast<GroupState>(std::lround(e.limit))),
@@ -30,8 +30,9 @@ void Supervisor::log_event(const rt::Event& e) const {
   const auto level = e.severity == rt::Severity::kFault     ? spdlog::level::err
                      : e.severity == rt::Severity::kWarning ? spdlog::level::warn
                                                             : spdlog::level::info;
-  spdlog::log(level, "[cycle {}] #{} {} {} axis {} value {:.6g} limit {:.6g}{}{}", e.cycle, e.sequence,
-              rt::severity_name(e.severity), name, e.axis, e.value, e.limit, raw.empty() ? "" : " raw ", raw);
+  spdlog::log(level, "[cycle {}] #{} {} {} axis {} value {:.6g} limit {:.6g}{}{}{}{}", e.cycle, e.sequence,
+              rt::severity_name(e.severity), name, e.axis, e.value, e.limit, raw.empty() ? "" : " raw ", raw,
+              note.empty() ? "" : " ", note);
 }
 
 void Supervisor::log_status() {
@@ -43,11 +44,20 @@ void Supervisor::log_status() {
   max_error_since_status_ = 0.0;
 }
 
+void Supervisor::set_status_interval(double seconds) {
+  status_interval_ns_ = rt::from_seconds(seconds);
+  next_status_ = rt::monotonic_now() + status_interval_ns_;
+}
+
 void Supervisor::poll() {
   rt::Event e;
   while (cycle_.events().pop(e)) {
-    if (e.severity == rt::Severity::kFault) ++faults_;
-    log_event(e);
+    std::string note;
+    if (e.severity == rt::Severity::kFault) {
+      ++faults_;
+      if (on_fault) note = on_fault(e);
+    }
+    log_event(e, note);
     if (on_event) on_event(e);
   }
   CycleSample s;

@@ -23,13 +23,19 @@ class Supervisor {
   /// Optional consumers (telemetry); called on the supervisor's thread.
   std::function<void(const rt::Event&)> on_event;
   std::function<void(const CycleSample&)> on_sample;
+  /// Called for every fault before it is logged; what it returns is appended to the log line
+  /// (the flight recorder's file).
+  std::function<std::string(const rt::Event&)> on_fault;
+
+  /// SIGHUP: a new status interval, from the next line on.
+  void set_status_interval(double seconds);
 
   std::uint64_t faults_logged() const noexcept { return faults_; }
   std::uint64_t samples_received() const noexcept { return samples_; }
   const rt::StatsSummary& latest_stats() const noexcept { return stats_; }
 
  private:
-  void log_event(const rt::Event& e) const;
+  void log_event(const rt::Event& e, const std::string& note) const;
   void log_status();
 
   rt::CycleLoop& loop_;
