@@ -36,6 +36,7 @@ add_subdirectory(drivers)
 add_subdirectory(config)
 add_subdirectory(daemon)
 add_subdirectory(tools)
+include(packaging/cmake/packaging.cmake)
 
 if(MOTION_BUILD_TESTS)
   enable_testing()

@@ -8,3 +8,7 @@ motion_test(sd_notify_test LABELS integration
   LIBS motion_config)
 target_compile_definitions(sd_notify_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
 add_dependencies(sd_notify_test motiond)
+
+add_test(NAME deb_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(deb_package PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
