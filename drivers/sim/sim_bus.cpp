@@ -1,6 +1,7 @@
 #include "drivers/sim/sim_bus.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -54,7 +55,7 @@ void SimBus::advance_plant(double dt_s) noexcept {
     q_ = plant_->position();
     qd_ = plant_->velocity();
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (braked_[i]) {
+      if (braked_[i] || blocked_[i]) {
         q_[i] = brake_position_[i];
         qd_[i] = 0.0;
         any_braked = true;
@@ -82,8 +83,13 @@ BusStatus SimBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink&) noexce
         std::abs(plant_->velocity()[static_cast<Eigen::Index>(i)]) < params_.axes[i].quick_stop_done_velocity) {
       drive.quick_stop_done();
     }
-    const double measured = quantize(i, q[static_cast<Eigen::Index>(i)]);
+    const double measured = quantize(i, q[static_cast<Eigen::Index>(i)] + encoder_offset_rad_[i]);
     AxisFeedback& fb = image.feedback[i];
+    if (suppress_cycles_[i] > 0) {
+      --suppress_cycles_[i];
+      fb.fresh = false;  // the last sample stays in the image, as a missed TPDO leaves it
+      continue;
+    }
     fb.position_rad = measured;
     // The drive's 606Ch: a raw difference of encoder readings, as simple drives report it.
     fb.velocity_rad_s = elapsed > 0 ? (measured - last_counts_rad_[i]) / rt::to_seconds(elapsed) : 0.0;
@@ -95,6 +101,11 @@ BusStatus SimBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink&) noexce
     fb.sample_time_ns = t_k;
     fb.received_ns = t_k;
     fb.fresh = true;
+    if (nan_cycles_[i] > 0) {
+      --nan_cycles_[i];
+      fb.position_rad = std::numeric_limits<double>::quiet_NaN();
+      fb.velocity_rad_s = std::numeric_limits<double>::quiet_NaN();
+    }
   }
   return BusStatus::kOk;
 }
@@ -145,6 +156,28 @@ BusStatus SimBus::transmit(rt::Nanos, const ProcessImage& image, EventSink&) noe
 
 void SimBus::inject_drive_fault(std::size_t axis) noexcept {
   if (axis < params_.axis_count) drives_[axis].raise_fault();
+}
+
+}  // namespace motion::drivers
+
+namespace motion::drivers {
+
+void SimBus::set_blocked(std::size_t axis, bool blocked) noexcept {
+  if (axis >= params_.axis_count) return;
+  if (blocked && !blocked_[axis] && !braked_[axis]) brake_position_[axis] = plant_->position()[static_cast<Eigen::Index>(axis)];
+  blocked_[axis] = blocked;
+}
+
+void SimBus::suppress_feedback(std::size_t axis, std::uint32_t cycles) noexcept {
+  if (axis < params_.axis_count) suppress_cycles_[axis] = cycles;
+}
+
+void SimBus::inject_nan_feedback(std::size_t axis, std::uint32_t cycles) noexcept {
+  if (axis < params_.axis_count) nan_cycles_[axis] = cycles;
+}
+
+void SimBus::add_encoder_offset(std::size_t axis, double offset_rad) noexcept {
+  if (axis < params_.axis_count) encoder_offset_rad_[axis] += offset_rad;
 }
 
 }  // namespace motion::drivers

@@ -47,6 +47,15 @@ class SimBus final : public Bus {
 
   /// Test and soak hook: the drive of `axis` detects an internal fault now. RT-safe.
   void inject_drive_fault(std::size_t axis) noexcept;
+  /// Fault-injection hooks for tests and the soak tool (FAULTS.md rows 5, 10, 11). RT-safe.
+  /// A blocked axis is held by the mechanics (a collision, a seized gear) whatever the drive does.
+  void set_blocked(std::size_t axis, bool blocked) noexcept;
+  /// The next `cycles` feedback samples of `axis` are not fresh (lost TPDOs).
+  void suppress_feedback(std::size_t axis, std::uint32_t cycles) noexcept;
+  /// The next `cycles` feedback samples of `axis` read NaN (a broken encoder).
+  void inject_nan_feedback(std::size_t axis, std::uint32_t cycles) noexcept;
+  /// From now on `axis`'s encoder reads `offset_rad` more than the truth (a slipped encoder).
+  void add_encoder_offset(std::size_t axis, double offset_rad) noexcept;
   const control::Plant& plant() const noexcept { return *plant_; }
 
  private:
@@ -61,6 +70,10 @@ class SimBus final : public Bus {
   std::array<double, kMaxAxes> last_counts_rad_{};
   std::array<double, kMaxAxes> brake_position_{};
   std::array<bool, kMaxAxes> braked_{};
+  std::array<bool, kMaxAxes> blocked_{};
+  std::array<std::uint32_t, kMaxAxes> suppress_cycles_{};
+  std::array<std::uint32_t, kMaxAxes> nan_cycles_{};
+  std::array<double, kMaxAxes> encoder_offset_rad_{};
   control::JointVector tau_;
   control::JointVector q_, qd_;
   rt::Nanos last_t_ = 0;

@@ -12,3 +12,7 @@ add_dependencies(sd_notify_test motiond)
 add_test(NAME deb_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(deb_package PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+motion_test(fault_matrix_test LABELS integration
+  SOURCES fault_matrix_test.cpp
+  LIBS motion_daemon)
