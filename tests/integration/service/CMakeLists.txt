@@ -16,3 +16,9 @@ set_tests_properties(deb_package PROPERTIES LABELS integration SKIP_RETURN_CODE 
 motion_test(fault_matrix_test LABELS integration
   SOURCES fault_matrix_test.cpp
   LIBS motion_daemon)
+
+motion_test(service_cli_test LABELS integration
+  SOURCES service_cli_test.cpp
+  LIBS motion_config)
+target_compile_definitions(service_cli_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
+add_dependencies(service_cli_test motiond)
