@@ -10,8 +10,9 @@ FlightRecorder::FlightRecorder(std::size_t groups, std::size_t cycles)
 }
 
 void FlightRecorder::record(const CycleSample& sample) noexcept {
-  if (request_.load(std::memory_order_acquire)) {
-    frozen_.store(true, std::memory_order_release);
+  const std::uint64_t requested = requested_.load(std::memory_order_acquire);
+  if (requested != released_.load(std::memory_order_acquire)) {
+    acked_.store(requested, std::memory_order_release);
     skipped_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
@@ -21,9 +22,16 @@ void FlightRecorder::record(const CycleSample& sample) noexcept {
   ++written_[g];
 }
 
-void FlightRecorder::request_freeze() noexcept { request_.store(true, std::memory_order_release); }
+// Only the reader writes requested_ and released_, so its own relaxed reads of them are exact.
+void FlightRecorder::request_freeze() noexcept {
+  const std::uint64_t current = requested_.load(std::memory_order_relaxed);
+  if (current == released_.load(std::memory_order_relaxed)) requested_.store(current + 1, std::memory_order_release);
+}
 
-bool FlightRecorder::frozen() const noexcept { return frozen_.load(std::memory_order_acquire); }
+bool FlightRecorder::frozen() const noexcept {
+  const std::uint64_t current = requested_.load(std::memory_order_relaxed);
+  return current != released_.load(std::memory_order_relaxed) && acked_.load(std::memory_order_acquire) == current;
+}
 
 std::vector<CycleSample> FlightRecorder::snapshot(std::size_t group) const {
   if (!frozen()) throw std::logic_error("flight recorder: snapshot while not frozen");
@@ -37,8 +45,7 @@ std::vector<CycleSample> FlightRecorder::snapshot(std::size_t group) const {
 }
 
 void FlightRecorder::release() noexcept {
-  frozen_.store(false, std::memory_order_relaxed);  // ordered before the release below
-  request_.store(false, std::memory_order_release);
+  released_.store(requested_.load(std::memory_order_relaxed), std::memory_order_release);
 }
 
 }  // namespace motion::daemon

@@ -30,7 +30,7 @@ class FlightRecorder {
   /// The group's recorded cycles, oldest first. Only while frozen().
   std::vector<CycleSample> snapshot(std::size_t group) const;
   /// For when no RT writer runs any more (the loop has ended): readable at once.
-  void freeze_without_writer() noexcept { frozen_.store(true, std::memory_order_release); }
+  void freeze_without_writer() noexcept { acked_.store(requested_.load(std::memory_order_relaxed), std::memory_order_release); }
   /// Lets the RT side write again.
   void release() noexcept;
 
@@ -44,10 +44,13 @@ class FlightRecorder {
   std::size_t cycles_;
   std::vector<CycleSample> ring_;       ///< groups_ × cycles_
   std::vector<std::uint64_t> written_;  ///< samples written per group (next slot = written % cycles)
-  // request_: reader → RT, release/acquire so the reader's copy happens before RT writes again.
-  // frozen_: RT → reader, release/acquire so RT's last writes happen before the reader's copy.
-  std::atomic<bool> request_{false};
-  std::atomic<bool> frozen_{false};
+  // A freeze is a generation number, so a late acknowledgement of an old freeze can never pass
+  // for the current one. requested_ (reader → RT) and released_ (reader → RT) are release/
+  // acquire: the reader's copy happens before RT writes again. acked_ (RT → reader) is
+  // release/acquire: RT's last writes happen before the reader's copy.
+  std::atomic<std::uint64_t> requested_{0};
+  std::atomic<std::uint64_t> released_{0};
+  std::atomic<std::uint64_t> acked_{0};
   std::atomic<std::uint64_t> skipped_{0};  ///< relaxed: a counter
 };
 

@@ -34,7 +34,8 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
     buses_ok = buses_ok && status == drivers::BusStatus::kOk;
   }
   const bool clean = buses_ok && timing.consecutive_overruns == 0;
-  clean_cycles_.store(clean ? clean_cycles_.load(std::memory_order_relaxed) + 1 : 0, std::memory_order_relaxed);
+  if (clean) clean_cycles_.store(clean_cycles_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  buses_ok_.store(buses_ok, std::memory_order_relaxed);
   const rt::Nanos t1 = rt::monotonic_now();
 
   if (timing.shutdown_requested && !shutdown_sent_) {

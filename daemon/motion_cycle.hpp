@@ -44,8 +44,10 @@ class MotionCycle final : public rt::CycleTask {
   CommandQueue& commands() noexcept { return *commands_; }
   SampleQueue& samples() noexcept { return *samples_; }
 
-  /// Cycles in a row with no overrun and every bus reporting kOk (readiness for READY=1). Any thread.
+  /// Cycles so far with no overrun and every bus reporting kOk (readiness for READY=1). Any thread.
   std::uint64_t clean_cycles() const noexcept { return clean_cycles_.load(std::memory_order_relaxed); }
+  /// Every bus reported kOk in the last cycle. Any thread.
+  bool buses_ok() const noexcept { return buses_ok_.load(std::memory_order_relaxed); }
   /// Every group's sample of every cycle also goes here (optional; set before activation).
   void set_recorder(FlightRecorder* recorder) noexcept { recorder_ = recorder; }
 
@@ -60,6 +62,7 @@ class MotionCycle final : public rt::CycleTask {
   CycleSample sample_;
   FlightRecorder* recorder_ = nullptr;
   std::atomic<std::uint64_t> clean_cycles_{0};  ///< relaxed: a counter, nothing published behind it
+  std::atomic<bool> buses_ok_{false};           ///< relaxed: a flag, nothing published behind it
 };
 
 }  // namespace motion::daemon

@@ -52,7 +52,8 @@ void ServiceLink::tick() {
   const rt::Nanos now = rt::monotonic_now();
   const std::uint64_t counter = loop_.cycle_counter();
 
-  if (!ready_sent_ && cycle_.clean_cycles() >= static_cast<std::uint64_t>(config_.rt.ready_after_cycles)) {
+  if (!ready_sent_ && cycle_.buses_ok() &&
+      cycle_.clean_cycles() >= static_cast<std::uint64_t>(config_.rt.ready_after_cycles)) {
     ready_sent_ = true;
     notifier_.ready();
     spdlog::info("ready: {} clean cycles with every bus operational", config_.rt.ready_after_cycles);

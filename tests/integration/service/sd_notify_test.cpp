@@ -49,7 +49,8 @@ class NotifyHarness {
     dir_ = fs::temp_directory_path() / ("motiond_notify_" + std::to_string(getpid()) + "_" + std::to_string(counter_++));
     fs::create_directories(dir_);
     std::string yaml(motion::config::embedded_default_yaml());
-    yaml = replace_once(yaml, "  priority: 80 ", "  priority: 0 ");
+    // SCHED_FIFO as the service runs (a starved SCHED_OTHER loop on a loaded machine would, rightly,
+    // starve the watchdog too); without the right to it motiond runs on and says so.
     yaml = replace_once(yaml, "  stack_prefault_kib: 512\n", "  stack_prefault_kib: 512\n" + rt_extra);
     yaml = replace_once(yaml, "  status_interval_s: 2.0\n", "  status_interval_s: " + log_interval + "\n");
     yaml += "\nrecorder:\n  directory: " + (dir_ / "state").string() + "\n";
