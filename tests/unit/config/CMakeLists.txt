@@ -5,3 +5,7 @@ motion_test(config_test LABELS unit
 target_compile_definitions(config_test PRIVATE
   MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config"
   MOTION_CONFIG_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+motion_test(config_service_keys_test LABELS unit
+  SOURCES service_keys_test.cpp
+  LIBS motion_config)
