@@ -34,6 +34,7 @@ add_subdirectory(rt)
 add_subdirectory(control)
 add_subdirectory(drivers)
 add_subdirectory(config)
+add_subdirectory(dds)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 

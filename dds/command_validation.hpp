@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dds/command_types.hpp"
+
+namespace motion::dds {
+
+/// One axis as command validation needs it (from config: soft limits and v/a/j bounds).
+struct AxisLimits {
+  std::string name;
+  double position_min_rad = 0.0;
+  double position_max_rad = 0.0;
+  double velocity_limit_rad_s = 0.0;
+  double acceleration_limit_rad_s2 = 0.0;
+  double jerk_limit_rad_s3 = 0.0;
+};
+
+/// Everything a command is checked against: plain values the daemon provides.
+struct ValidationContext {
+  std::vector<AxisLimits> axes;           ///< the group's axes, in group order
+  GroupState state = GroupState::kDisabled;
+  std::vector<std::string> laws{"pid"};   ///< law names set-law accepts
+  rt::Nanos max_jog_deadline_ns = 500 * rt::kNanosPerMilli;
+};
+
+/// The outcome of validating one request: either an accepted Command, or a reason and a
+/// human-readable message naming the offending field.
+struct Verdict {
+  RejectReason reason = RejectReason::kNone;
+  std::string message;
+  Command command;
+
+  bool accepted() const noexcept { return reason == RejectReason::kNone; }
+};
+
+/// Checks one request against the context, without the sequence check (see SequenceTracker).
+/// Order: kind, state, axes, finiteness, limits, so the first reason is the most basic one.
+/// Not RT (allocates the message); the accepted Command is what crosses into the cycle.
+Verdict validate_command(const CommandRequest& request, const ValidationContext& context);
+
+/// Remembers each client's last sequence number so a replayed or reordered command is refused.
+/// Holds at most `max_clients`; the least recently seen client is forgotten first, so the
+/// memory stays bounded whatever the clients do (a forgotten client starts afresh). Sequence
+/// numbers start at 1. Not thread-safe: one owner thread.
+class SequenceTracker {
+ public:
+  explicit SequenceTracker(std::size_t max_clients = 64);
+
+  /// True if `sequence` is above the client's last one (or the client is new). If so, records
+  /// it and adds any skipped numbers to lost().
+  bool advance(const std::string& client_id, std::uint64_t sequence);
+
+  std::uint64_t lost() const noexcept { return lost_; }
+  std::size_t clients() const noexcept { return entries_.size(); }
+
+ private:
+  struct Entry {
+    std::string client_id;
+    std::uint64_t last_sequence = 0;
+    std::uint64_t last_used = 0;
+  };
+  std::size_t max_clients_;
+  std::vector<Entry> entries_;
+  std::uint64_t clock_ = 0;
+  std::uint64_t lost_ = 0;
+};
+
+}  // namespace motion::dds

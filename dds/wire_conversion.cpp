@@ -1,0 +1,237 @@
+#include "dds/wire_conversion.hpp"
+
+#include <algorithm>
+
+namespace motion::dds {
+
+void to_wire(const CycleTelemetry& in, msg::CycleSample& out) {
+  out.cycle(in.cycle);
+  out.t_k_ns(in.t_k);
+  out.measured_ns(in.measured);
+  auto& axes = out.axes();
+  const std::size_t n = std::min<std::size_t>(in.axis_count, kMaxAxes);
+  axes.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const AxisTelemetry& a = in.axes[i];
+    msg::AxisSample& s = axes[i];
+    s.position_rad(a.position_rad);
+    s.velocity_rad_s(a.velocity_rad_s);
+    s.torque_nm(a.torque_nm);
+    s.reference_rad(a.reference_rad);
+    s.following_error_rad(a.following_error_rad);
+    s.statusword(a.statusword);
+    s.drive_state(a.drive_state);
+    s.mode(static_cast<char>(a.mode));
+  }
+}
+
+CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
+  CycleTelemetry out;
+  out.cycle = in.cycle();
+  out.t_k = in.t_k_ns();
+  out.measured = in.measured_ns();
+  out.group_state = group_state;
+  const std::size_t n = std::min(in.axes().size(), kMaxAxes);
+  out.axis_count = static_cast<std::uint8_t>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const msg::AxisSample& s = in.axes()[i];
+    AxisTelemetry& a = out.axes[i];
+    a.position_rad = s.position_rad();
+    a.velocity_rad_s = s.velocity_rad_s();
+    a.torque_nm = s.torque_nm();
+    a.reference_rad = s.reference_rad();
+    a.following_error_rad = s.following_error_rad();
+    a.statusword = s.statusword();
+    a.drive_state = s.drive_state();
+    a.mode = static_cast<std::int8_t>(s.mode());
+  }
+  return out;
+}
+
+namespace {
+GroupState group_state_from_wire(std::uint8_t raw) {
+  return raw < kGroupStateCount ? static_cast<GroupState>(raw) : GroupState::kFault;
+}
+}  // namespace
+
+StateSample from_wire(const msg::StateBatch& in) {
+  StateSample out;
+  out.batch_sequence = in.batch_sequence();
+  out.group_state = group_state_from_wire(in.group_state());
+  out.period = in.period_ns();
+  for (const auto& n : in.axis_names()) out.axis_names.push_back(n.to_string());
+  out.dropped_cycles = in.dropped_cycles();
+  out.cycles.reserve(in.samples().size());
+  for (const auto& s : in.samples()) out.cycles.push_back(from_wire(s, out.group_state));
+  return out;
+}
+
+msg::HistogramData to_wire(const rt::Histogram& in) {
+  msg::HistogramData out;
+  out.bin_ns(in.bin_ns());
+  out.count(in.count());
+  out.min_ns(in.min());
+  out.max_ns(in.max());
+  out.mean_ns(in.mean());
+  out.p50_ns(in.percentile(0.50));
+  out.p99_ns(in.percentile(0.99));
+  out.overflow(in.overflow());
+  // Only the populated span of bins travels: a latency histogram is mostly empty.
+  std::size_t first = rt::Histogram::kBins, last = 0;
+  for (std::size_t i = 0; i < rt::Histogram::kBins; ++i) {
+    if (in.bin(i) == 0) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  if (first == rt::Histogram::kBins) {
+    out.first_bin(0);
+  } else {
+    out.first_bin(static_cast<std::uint32_t>(first));
+    for (std::size_t i = first; i <= last; ++i) out.counts().push_back(in.bin(i));
+  }
+  return out;
+}
+
+HistogramSummary from_wire(const msg::HistogramData& in) {
+  HistogramSummary out;
+  out.bin_ns = in.bin_ns();
+  out.count = in.count();
+  out.min = in.min_ns();
+  out.max = in.max_ns();
+  out.p50 = in.p50_ns();
+  out.p99 = in.p99_ns();
+  out.mean = in.mean_ns();
+  out.overflow = in.overflow();
+  out.first_bin = in.first_bin();
+  out.counts = in.counts();
+  return out;
+}
+
+StatsSample from_wire(const msg::Stats& in) {
+  StatsSample out;
+  out.stamp = in.stamp_ns();
+  out.period = in.period_ns();
+  out.cycles = in.cycles();
+  out.overruns = in.overruns();
+  out.max_consecutive_overruns = in.max_consecutive_overruns();
+  out.skipped_cycles = in.skipped_cycles();
+  out.wake_latency = from_wire(in.wake_latency());
+  out.compute = from_wire(in.compute());
+  for (const auto& p : in.phases()) out.phases.push_back(from_wire(p));
+  out.queue_drops.state = in.state_queue_drops();
+  out.queue_drops.event = in.event_queue_drops();
+  out.queue_drops.command = in.command_queue_drops();
+  out.state_write_drops = in.state_write_drops();
+  out.event_write_drops = in.event_write_drops();
+  out.commands_received = in.commands_received();
+  out.commands_rejected = in.commands_rejected();
+  out.commands_lost = in.commands_lost();
+  out.config_hash = in.config_hash().to_string();
+  out.version = in.motiond_version().to_string();
+  out.dds_version = in.dds_version().to_string();
+  out.law = in.law().to_string();
+  out.group_state = group_state_from_wire(in.group_state());
+  for (const auto& n : in.axis_names()) out.axis_names.push_back(n.to_string());
+  for (const auto& g : in.gains()) out.gains.push_back(AxisGains{g.kp(), g.ki(), g.kd(), g.kaw()});
+  return out;
+}
+
+msg::Event to_wire(const rt::Event& in) {
+  msg::Event out;
+  out.sequence_number(in.sequence);
+  out.cycle(in.cycle);
+  out.t_k_ns(in.t_k);
+  out.severity(static_cast<std::uint8_t>(in.severity));
+  out.code(static_cast<std::uint16_t>(in.code));
+  out.code_name(rt::event_name(in.code));
+  out.axis(in.axis);
+  out.value(in.value);
+  out.limit(in.limit);
+  const std::size_t n = std::min<std::size_t>(in.raw_len, in.raw.size());
+  out.raw().assign(in.raw.begin(), in.raw.begin() + static_cast<std::ptrdiff_t>(n));
+  return out;
+}
+
+rt::Event from_wire(const msg::Event& in) {
+  rt::Event out;
+  out.sequence = in.sequence_number();
+  out.cycle = in.cycle();
+  out.t_k = in.t_k_ns();
+  out.severity = static_cast<rt::Severity>(std::min<std::uint8_t>(in.severity(), 2));
+  out.code = static_cast<rt::EventCode>(in.code());
+  out.axis = in.axis();
+  out.value = in.value();
+  out.limit = in.limit();
+  const std::size_t n = std::min(in.raw().size(), out.raw.size());
+  std::copy_n(in.raw().begin(), n, out.raw.begin());
+  out.raw_len = static_cast<std::uint8_t>(n);
+  return out;
+}
+
+msg::Command to_wire(const CommandRequest& in) {
+  msg::Command out;
+  out.client_id(in.client_id);
+  out.request_id(in.request_id);
+  out.sequence_number(in.sequence);
+  out.kind(in.kind);
+  for (const auto& a : in.axes) out.axes().push_back(a);
+  out.values(in.values);
+  out.velocity_limit_rad_s(in.velocity_limit_rad_s);
+  out.acceleration_limit_rad_s2(in.acceleration_limit_rad_s2);
+  out.jerk_limit_rad_s3(in.jerk_limit_rad_s3);
+  out.trajectory_type(in.trajectory_type);
+  for (const auto& w : in.waypoints) {
+    msg::Waypoint wp;
+    wp.time_s(w.time_s);
+    wp.positions_rad(w.positions_rad);
+    out.waypoints().push_back(std::move(wp));
+  }
+  out.deadline_ns(in.deadline_ns);
+  out.gains().kp(in.gains.kp);
+  out.gains().ki(in.gains.ki);
+  out.gains().kd(in.gains.kd);
+  out.gains().kaw(in.gains.kaw);
+  out.law(in.law);
+  return out;
+}
+
+CommandRequest from_wire(const msg::Command& in) {
+  CommandRequest out;
+  out.client_id = in.client_id().to_string();
+  out.request_id = in.request_id();
+  out.sequence = in.sequence_number();
+  out.kind = in.kind();
+  for (const auto& a : in.axes()) out.axes.push_back(a.to_string());
+  out.values = in.values();
+  out.velocity_limit_rad_s = in.velocity_limit_rad_s();
+  out.acceleration_limit_rad_s2 = in.acceleration_limit_rad_s2();
+  out.jerk_limit_rad_s3 = in.jerk_limit_rad_s3();
+  out.trajectory_type = in.trajectory_type();
+  for (const auto& w : in.waypoints()) out.waypoints.push_back(WaypointRequest{w.time_s(), w.positions_rad()});
+  out.deadline_ns = in.deadline_ns();
+  out.gains = AxisGains{in.gains().kp(), in.gains().ki(), in.gains().kd(), in.gains().kaw()};
+  out.law = in.law().to_string();
+  return out;
+}
+
+msg::Reply to_wire(const Reply& in) {
+  msg::Reply out;
+  out.client_id(in.client_id);
+  out.request_id(in.request_id);
+  out.accepted(in.accepted);
+  out.reason(static_cast<std::uint8_t>(in.reason));
+  out.message(in.message.substr(0, 255));
+  return out;
+}
+
+Reply from_wire(const msg::Reply& in) {
+  Reply out;
+  out.client_id = in.client_id().to_string();
+  out.request_id = in.request_id();
+  out.accepted = in.accepted();
+  out.reason = static_cast<RejectReason>(in.reason());
+  out.message = in.message().to_string();
+  return out;
+}
+
+}  // namespace motion::dds
