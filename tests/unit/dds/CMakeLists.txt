@@ -1,0 +1,2 @@
+motion_test(dds_command_validation_test LABELS unit SOURCES command_validation_test.cpp LIBS motion_dds)
+motion_test(dds_wire_test LABELS unit SOURCES wire_conversion_test.cpp transport_profile_test.cpp LIBS motion_dds)
