@@ -3,11 +3,13 @@
 #include <time.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -61,7 +63,7 @@ struct CommandServer::Impl : public fdds::DataReaderListener {
     if (!handler) throw std::invalid_argument("commands: no handler");
     group_state.store(static_cast<std::uint8_t>(context.state), std::memory_order_relaxed);
     writer = p.publisher()->create_datawriter(p.topic(topic::kReply, fdds::TypeSupport(new msg::ReplyPubSubType())),
-                                              qos::request_writer(config.history));
+                                              qos::reply_writer(config.history));
     if (writer == nullptr) throw std::runtime_error("dds: cannot create the reply writer");
     reader = p.subscriber()->create_datareader(p.topic(topic::kCommand, fdds::TypeSupport(new msg::CommandPubSubType())),
                                                qos::request_reader(config.history), this,
@@ -99,7 +101,9 @@ struct CommandServer::Impl : public fdds::DataReaderListener {
     for (;;) {
       {
         std::unique_lock<std::mutex> lock(wake_mutex);
-        wake.wait(lock, [this] { return pending || stop; });
+        // The timeout is a safety net: a notification lost between Fast DDS's status handling
+        // and this thread costs at most one poll interval, never a stuck command.
+        wake.wait_for(lock, std::chrono::milliseconds(20), [this] { return pending || stop; });
         if (stop) return;
         pending = false;
       }
@@ -110,14 +114,26 @@ struct CommandServer::Impl : public fdds::DataReaderListener {
     }
   }
 
+  void send(const Reply& reply) {
+    msg::Reply out = to_wire(reply);
+    writer->write(&out);
+  }
+
   void process(const CommandRequest& request) {
+    const auto status = sequences.advance(request.client_id, request.sequence, request.request_id);
+    if (status == SequenceTracker::Status::kRepeat) {
+      // A retransmission: answer again, execute nothing. If the first is still being handled
+      // (no reply stored yet) the client's next retry gets the answer.
+      if (const Reply* previous = sequences.last_reply(request.client_id)) send(*previous);
+      return;
+    }
     received.fetch_add(1, std::memory_order_relaxed);
     Reply reply;
     reply.client_id = request.client_id;
     reply.request_id = request.request_id;
 
     Verdict verdict;
-    if (!sequences.advance(request.client_id, request.sequence)) {
+    if (status == SequenceTracker::Status::kStale) {
       verdict.reason = RejectReason::kStaleSequence;
       verdict.message = "sequence " + std::to_string(request.sequence) + " is not above the last one of client '" +
                         request.client_id + "'";
@@ -139,8 +155,8 @@ struct CommandServer::Impl : public fdds::DataReaderListener {
     reply.message = reply.accepted ? std::string("accepted") : verdict.message;
     (reply.accepted ? accepted : rejected).fetch_add(1, std::memory_order_relaxed);
 
-    msg::Reply out = to_wire(reply);
-    writer->write(&out);
+    if (status == SequenceTracker::Status::kFresh) sequences.remember_reply(request.client_id, reply);
+    send(reply);
     if (observer) observer(request, reply);
   }
 };
@@ -169,6 +185,12 @@ CommandCounters CommandServer::counters() const noexcept {
   c.rejected = impl_->rejected.load(std::memory_order_relaxed);
   c.lost = impl_->lost.load(std::memory_order_relaxed);
   return c;
+}
+
+int CommandServer::matched_writers() const {
+  fdds::SubscriptionMatchedStatus status;
+  impl_->reader->get_subscription_matched_status(status);
+  return status.current_count;
 }
 
 }  // namespace motion::dds

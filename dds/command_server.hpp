@@ -41,6 +41,9 @@ class CommandServer {
 
   CommandCounters counters() const noexcept;
 
+  /// Command writers currently matched (clients that can reach this server).
+  int matched_writers() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

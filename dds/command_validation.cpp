@@ -245,16 +245,27 @@ SequenceTracker::SequenceTracker(std::size_t max_clients) : max_clients_(max_cli
   entries_.reserve(max_clients_);
 }
 
-bool SequenceTracker::advance(const std::string& client_id, std::uint64_t sequence) {
-  ++clock_;
+SequenceTracker::Entry* SequenceTracker::find(const std::string& client_id) {
   for (auto& e : entries_) {
-    if (e.client_id != client_id) continue;
-    if (sequence <= e.last_sequence) return false;
-    lost_ += sequence - e.last_sequence - 1;
-    e.last_sequence = sequence;
-    e.last_used = clock_;
-    return true;
+    if (e.client_id == client_id) return &e;
   }
+  return nullptr;
+}
+
+SequenceTracker::Status SequenceTracker::advance(const std::string& client_id, std::uint64_t sequence,
+                                                 std::uint64_t request_id) {
+  ++clock_;
+  if (Entry* e = find(client_id)) {
+    e->last_used = clock_;
+    if (sequence == e->last_sequence && request_id == e->last_request_id) return Status::kRepeat;
+    if (sequence <= e->last_sequence) return Status::kStale;
+    lost_ += sequence - e->last_sequence - 1;
+    e->last_sequence = sequence;
+    e->last_request_id = request_id;
+    e->has_reply = false;
+    return Status::kFresh;
+  }
+  if (sequence == 0) return Status::kStale;
   if (entries_.size() == max_clients_) {
     auto oldest = std::min_element(entries_.begin(), entries_.end(),
                                    [](const Entry& a, const Entry& b) { return a.last_used < b.last_used; });
@@ -262,8 +273,27 @@ bool SequenceTracker::advance(const std::string& client_id, std::uint64_t sequen
   }
   // A client seen for the first time (or again after being forgotten) starts a fresh record:
   // numbers below its first one are not counted as lost.
-  entries_.push_back(Entry{client_id, sequence, clock_});
-  return sequence > 0;
+  Entry e;
+  e.client_id = client_id;
+  e.last_sequence = sequence;
+  e.last_request_id = request_id;
+  e.last_used = clock_;
+  entries_.push_back(std::move(e));
+  return Status::kFresh;
+}
+
+void SequenceTracker::remember_reply(const std::string& client_id, const Reply& reply) {
+  if (Entry* e = find(client_id)) {
+    e->reply = reply;
+    e->has_reply = true;
+  }
+}
+
+const Reply* SequenceTracker::last_reply(const std::string& client_id) const {
+  for (const auto& e : entries_) {
+    if (e.client_id == client_id) return e.has_reply ? &e.reply : nullptr;
+  }
+  return nullptr;
 }
 
 }  // namespace motion::dds

@@ -49,9 +49,19 @@ class SequenceTracker {
  public:
   explicit SequenceTracker(std::size_t max_clients = 64);
 
-  /// True if `sequence` is above the client's last one (or the client is new). If so, records
-  /// it and adds any skipped numbers to lost().
-  bool advance(const std::string& client_id, std::uint64_t sequence);
+  enum class Status : std::uint8_t {
+    kFresh,   ///< above the client's last number (or a new client): process it
+    kRepeat,  ///< the client's last number with the same request id: a retransmission
+    kStale,   ///< anything else at or below the last number
+  };
+
+  /// Classifies a request. A fresh one is recorded, and any numbers it skipped count as lost().
+  Status advance(const std::string& client_id, std::uint64_t sequence, std::uint64_t request_id);
+
+  /// Stores the reply to the client's last request, for answering its retransmissions.
+  void remember_reply(const std::string& client_id, const Reply& reply);
+  /// The reply stored for the client's last request, if any.
+  const Reply* last_reply(const std::string& client_id) const;
 
   std::uint64_t lost() const noexcept { return lost_; }
   std::size_t clients() const noexcept { return entries_.size(); }
@@ -60,8 +70,12 @@ class SequenceTracker {
   struct Entry {
     std::string client_id;
     std::uint64_t last_sequence = 0;
+    std::uint64_t last_request_id = 0;
     std::uint64_t last_used = 0;
+    bool has_reply = false;
+    Reply reply;
   };
+  Entry* find(const std::string& client_id);
   std::size_t max_clients_;
   std::vector<Entry> entries_;
   std::uint64_t clock_ = 0;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -24,6 +25,8 @@ namespace motion::dds {
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
+
+constexpr auto kRetryInterval = std::chrono::milliseconds(200);
 
 std::string default_client_id() {
   std::random_device rd;
@@ -46,7 +49,8 @@ struct MotionClient::Impl {
   Participant& participant;
   Options options;
   std::string client_id;
-  std::uint64_t next_id = 1;
+  std::uint64_t next_sequence = 1;
+  std::uint64_t next_request_id = 0;  // random start: unique to this client instance
 
   mutable std::mutex mutex;
   std::condition_variable changed;
@@ -69,6 +73,8 @@ struct MotionClient::Impl {
 
   Impl(Participant& p, Options o) : participant(p), options(std::move(o)) {
     client_id = options.client_id.empty() ? default_client_id() : options.client_id;
+    std::random_device rd;
+    next_request_id = (static_cast<std::uint64_t>(rd()) << 32) | rd();
     auto* sub = p.subscriber();
     const auto mask = fdds::StatusMask::data_available();
     state_reader = sub->create_datareader(p.topic(topic::kState, fdds::TypeSupport(new msg::StateBatchPubSubType())),
@@ -78,7 +84,7 @@ struct MotionClient::Impl {
     events_reader = sub->create_datareader(p.topic(topic::kEvents, fdds::TypeSupport(new msg::EventPubSubType())),
                                            qos::events_reader(options.event_history), &events_listener, mask);
     reply_reader = sub->create_datareader(p.topic(topic::kReply, fdds::TypeSupport(new msg::ReplyPubSubType())),
-                                          qos::request_reader(32), &reply_listener, mask);
+                                          qos::reply_reader(32), &reply_listener, mask);
     if (!state_reader || !stats_reader || !events_reader || !reply_reader) {
       teardown();
       throw std::runtime_error("dds: cannot create the client's readers (permissions?)");
@@ -154,10 +160,12 @@ struct MotionClient::Impl {
   }
 
   bool command_matched() const {
+    fdds::SubscriptionMatchedStatus reply_status;
+    reply_reader->get_subscription_matched_status(reply_status);
     if (command_writer == nullptr) return true;
     fdds::PublicationMatchedStatus status;
     command_writer->get_publication_matched_status(status);
-    return status.current_count > 0;
+    return status.current_count > 0 && reply_status.current_count > 0;
   }
 };
 
@@ -183,13 +191,18 @@ std::optional<Reply> MotionClient::send(CommandRequest request, rt::Nanos timeou
   Impl& m = *impl_;
   if (m.command_writer == nullptr) return std::nullopt;
   request.client_id = m.client_id;
-  request.request_id = m.next_id;
-  request.sequence = m.next_id;
-  ++m.next_id;
+  request.request_id = m.next_request_id++;
+  request.sequence = m.next_sequence++;
   msg::Command wire = to_wire(request);
   if (!m.command_writer->write(&wire)) return std::nullopt;
 
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(timeout);
+  // A command written while the daemon's reader has not yet matched this writer is lost to it
+  // (a volatile reader gets nothing written before it matched). So the same request, same
+  // sequence number and request id, is sent again until a reply comes; the daemon recognises
+  // the repeat and answers it from its memory without executing it twice.
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::nanoseconds(timeout);
+  auto next_retry = start + kRetryInterval;
   std::unique_lock<std::mutex> lock(m.mutex);
   for (;;) {
     for (auto it = m.replies.begin(); it != m.replies.end(); ++it) {
@@ -198,12 +211,16 @@ std::optional<Reply> MotionClient::send(CommandRequest request, rt::Nanos timeou
       m.replies.erase(it);
       return r;
     }
-    if (m.changed.wait_until(lock, deadline) == std::cv_status::timeout) {
-      for (auto& r : m.replies) {
-        if (r.request_id == request.request_id) return r;
-      }
-      return std::nullopt;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return std::nullopt;
+    if (now >= next_retry) {
+      lock.unlock();
+      m.command_writer->write(&wire);
+      lock.lock();
+      next_retry = now + kRetryInterval;
+      continue;
     }
+    m.changed.wait_until(lock, std::min(deadline, next_retry));
   }
 }
 

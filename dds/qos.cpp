@@ -16,6 +16,10 @@ void common(Qos& q, fdds::ReliabilityQosPolicyKind reliability, fdds::Durability
   q.resource_limits().max_instances = 1;
   q.resource_limits().max_samples_per_instance = depth;
   q.resource_limits().allocated_samples = depth;
+  // Fast DDS would switch bounded types to data-sharing between local participants on its own;
+  // that path bypasses the configured transports and, in 2.9, can spin on overwritten
+  // keep-last samples. Off: every sample goes through SHM or UDP as configured.
+  q.data_sharing().off();
 }
 
 fdds::DataWriterQos writer(fdds::ReliabilityQosPolicyKind r, fdds::DurabilityQosPolicyKind d, int depth) {
@@ -24,6 +28,10 @@ fdds::DataWriterQos writer(fdds::ReliabilityQosPolicyKind r, fdds::DurabilityQos
   // Keep-last never waits for acknowledgements; this bounds any wait for resources so a slow
   // reader costs a refused write (counted), never a stalled publisher thread.
   q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 1'000'000);
+  // A sample written just as a reader appears can be dropped by that reader because it has not
+  // yet matched the writer; the next heartbeat repairs it. Fast DDS's default period is 3 s,
+  // longer than a command's reply timeout; 50 ms keeps the repair well inside it.
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   return q;
 }
 
@@ -53,6 +61,13 @@ fdds::DataReaderQos events_reader(int history) {
 
 fdds::DataWriterQos request_writer(int depth) { return writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, depth); }
 fdds::DataReaderQos request_reader(int depth) { return reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, depth); }
+
+fdds::DataWriterQos reply_writer(int depth) {
+  return writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth);
+}
+fdds::DataReaderQos reply_reader(int depth) {
+  return reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth);
+}
 
 fdds::DataWriterQos joint_states_writer() { return writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 10); }
 

@@ -20,9 +20,15 @@ eprosima::fastdds::dds::DataReaderQos stats_reader();
 eprosima::fastdds::dds::DataWriterQos events_writer(int history);
 eprosima::fastdds::dds::DataReaderQos events_reader(int history);
 
-/// motiond/command and motiond/reply: reliable, volatile, keep-last `depth`.
+/// motiond/command: reliable, volatile, keep-last `depth`.
 eprosima::fastdds::dds::DataWriterQos request_writer(int depth);
 eprosima::fastdds::dds::DataReaderQos request_reader(int depth);
+
+/// motiond/reply: reliable, transient-local, keep-last `depth`. Transient-local because the
+/// daemon's writer may match a new client's reader only after the client's first command
+/// arrived; the reply then still reaches it.
+eprosima::fastdds::dds::DataWriterQos reply_writer(int depth);
+eprosima::fastdds::dds::DataReaderQos reply_reader(int depth);
 
 /// rt/joint_states: ROS 2's default profile (reliable, volatile, keep-last 10).
 eprosima::fastdds::dds::DataWriterQos joint_states_writer();

@@ -246,39 +246,61 @@ TEST(CommandValidation, EveryRejectionCarriesAMessage) {
   EXPECT_NE(validate_command(move({"wrist"}, {0.0}), context()).message.find("wrist"), std::string::npos);
 }
 
+using Status = SequenceTracker::Status;
+
 TEST(SequenceTracker, StaleAndReplayedSequencesAreRefused) {
   SequenceTracker t;
-  EXPECT_TRUE(t.advance("a", 1));
-  EXPECT_FALSE(t.advance("a", 1));  // replay
-  EXPECT_TRUE(t.advance("a", 2));
-  EXPECT_TRUE(t.advance("b", 1));   // clients are independent
-  EXPECT_FALSE(t.advance("a", 1));  // reordered
-  EXPECT_FALSE(t.advance("c", 0));  // numbers start at 1
+  EXPECT_EQ(t.advance("a", 1, 100), Status::kFresh);
+  EXPECT_EQ(t.advance("a", 1, 555), Status::kStale);  // same number, another request: a replay
+  EXPECT_EQ(t.advance("a", 2, 101), Status::kFresh);
+  EXPECT_EQ(t.advance("b", 1, 100), Status::kFresh);  // clients are independent
+  EXPECT_EQ(t.advance("a", 1, 100), Status::kStale);  // reordered: below the last number
+  EXPECT_EQ(t.advance("c", 0, 1), Status::kStale);    // numbers start at 1
   EXPECT_EQ(t.lost(), 0u);
+}
+
+TEST(SequenceTracker, RetransmissionIsRecognisedAndAnsweredFromMemory) {
+  SequenceTracker t;
+  EXPECT_EQ(t.advance("a", 1, 100), Status::kFresh);
+  EXPECT_EQ(t.last_reply("a"), nullptr);
+  EXPECT_EQ(t.advance("a", 1, 100), Status::kRepeat);  // before the reply exists
+  Reply r;
+  r.client_id = "a";
+  r.request_id = 100;
+  r.reason = RejectReason::kOutOfLimits;
+  r.message = "too far";
+  t.remember_reply("a", r);
+  EXPECT_EQ(t.advance("a", 1, 100), Status::kRepeat);
+  ASSERT_NE(t.last_reply("a"), nullptr);
+  EXPECT_EQ(t.last_reply("a")->message, "too far");
+  EXPECT_EQ(t.advance("a", 2, 101), Status::kFresh);
+  EXPECT_EQ(t.last_reply("a"), nullptr);  // the memory is of the last request only
 }
 
 TEST(SequenceTracker, GapsCountAsLost) {
   SequenceTracker t;
-  EXPECT_TRUE(t.advance("a", 1));
-  EXPECT_TRUE(t.advance("a", 5));
+  EXPECT_EQ(t.advance("a", 1, 1), Status::kFresh);
+  EXPECT_EQ(t.advance("a", 5, 5), Status::kFresh);
   EXPECT_EQ(t.lost(), 3u);
-  EXPECT_TRUE(t.advance("b", 10));  // a new client's start is not a gap
+  EXPECT_EQ(t.advance("b", 10, 10), Status::kFresh);  // a new client's start is not a gap
   EXPECT_EQ(t.lost(), 3u);
 }
 
 TEST(SequenceTracker, MemoryIsBoundedAndTheLeastRecentClientIsForgotten) {
   SequenceTracker t(3);
-  EXPECT_TRUE(t.advance("a", 5));
-  EXPECT_TRUE(t.advance("b", 5));
-  EXPECT_TRUE(t.advance("c", 5));
-  EXPECT_TRUE(t.advance("a", 6));  // a is now the most recent, b the least
+  EXPECT_EQ(t.advance("a", 5, 5), Status::kFresh);
+  EXPECT_EQ(t.advance("b", 5, 5), Status::kFresh);
+  EXPECT_EQ(t.advance("c", 5, 5), Status::kFresh);
+  EXPECT_EQ(t.advance("a", 6, 6), Status::kFresh);  // a is now the most recent, b the least
+  EXPECT_EQ(t.advance("d", 1, 1), Status::kFresh);  // evicts b
+  EXPECT_EQ(t.clients(), 3u);
+  EXPECT_EQ(t.advance("a", 6, 7), Status::kStale);  // a is still remembered
+  EXPECT_EQ(t.advance("b", 1, 1), Status::kFresh);  // b was forgotten: starts afresh
   for (int i = 0; i < 1000; ++i) {
-    t.advance("flood-" + std::to_string(i), 1);
+    t.advance("flood-" + std::to_string(i), 1, 1);
     EXPECT_LE(t.clients(), 3u);
   }
-  // After the flood nobody is remembered; the last flood client is.
-  EXPECT_FALSE(t.advance("flood-999", 1));
-  EXPECT_TRUE(t.advance("a", 1));
+  EXPECT_EQ(t.advance("flood-999", 1, 2), Status::kStale);
 }
 
 }  // namespace

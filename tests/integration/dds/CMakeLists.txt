@@ -1,0 +1,4 @@
+add_library(motion_dds_fake STATIC fake_motiond.cpp)
+target_link_libraries(motion_dds_fake PUBLIC motion_dds PRIVATE motion_warnings)
+
+motion_test(dds_integration_test LABELS integration SOURCES telemetry_command_test.cpp LIBS motion_dds_fake)
