@@ -2,3 +2,8 @@ add_library(motion_dds_fake STATIC fake_motiond.cpp)
 target_link_libraries(motion_dds_fake PUBLIC motion_dds PRIVATE motion_warnings)
 
 motion_test(dds_integration_test LABELS integration SOURCES telemetry_command_test.cpp LIBS motion_dds_fake)
+
+# The ROS 2 reader's own types, from its own IDL copy (never the publisher's dds/idl).
+motion_idl_types(motion_test_ros2_idl IDL ros2_idl/ros2_joint_state.idl OPTIONS -typeros2)
+motion_test(dds_joint_state_test LABELS integration SOURCES joint_state_reader_test.cpp
+            LIBS motion_dds_fake motion_test_ros2_idl)
