@@ -91,8 +91,12 @@ struct MotionClient::Impl {
     }
     // With access control, a participant without the right to publish commands is refused here;
     // that is the expected outcome for a read-only identity, not an error.
-    command_writer = p.publisher()->create_datawriter(
-        p.topic(topic::kCommand, fdds::TypeSupport(new msg::CommandPubSubType())), qos::request_writer(8));
+    try {
+      command_writer = p.publisher()->create_datawriter(
+          p.topic(topic::kCommand, fdds::TypeSupport(new msg::CommandPubSubType())), qos::request_writer(8));
+    } catch (const std::runtime_error&) {
+      command_writer = nullptr;
+    }
   }
 
   void teardown() {

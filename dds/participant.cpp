@@ -36,7 +36,8 @@ std::string file_uri(const std::string& path, const char* what) {
   if (!std::ifstream(path).good()) {
     throw std::invalid_argument(std::string("dds security: cannot read ") + what + " '" + path + "'");
   }
-  return "file:" + path;
+  // Fast DDS takes only file:// URIs for the access-control documents.
+  return "file://" + path;
 }
 
 void add_security(const SecurityConfig& sec, rtps::PropertyPolicy& properties) {

@@ -7,3 +7,6 @@ motion_test(dds_integration_test LABELS integration SOURCES telemetry_command_te
 motion_idl_types(motion_test_ros2_idl IDL ros2_idl/ros2_joint_state.idl OPTIONS -typeros2)
 motion_test(dds_joint_state_test LABELS integration SOURCES joint_state_reader_test.cpp
             LIBS motion_dds_fake motion_test_ros2_idl)
+
+motion_test(dds_security_test LABELS integration SOURCES security_test.cpp LIBS motion_dds_fake)
+target_compile_definitions(dds_security_test PRIVATE MOTION_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/tools/make-test-pki.sh")

@@ -75,7 +75,7 @@ TEST(TransportProfile, SecurityPropertiesNameTheBuiltinPlugins) {
   EXPECT_EQ(find("dds.sec.auth.plugin"), "builtin.PKI-DH");
   EXPECT_EQ(find("dds.sec.access.plugin"), "builtin.Access-Permissions");
   EXPECT_EQ(find("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
-  EXPECT_EQ(find("dds.sec.auth.builtin.PKI-DH.identity_ca"), "file:/proc/self/status");
+  EXPECT_EQ(find("dds.sec.auth.builtin.PKI-DH.identity_ca"), "file:///proc/self/status");
 }
 
 }  // namespace
