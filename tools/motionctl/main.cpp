@@ -1,0 +1,372 @@
+// motionctl: the command line over motiond's DDS topics.
+// Exit status: 0 ok, 1 command rejected (the daemon's reason on stderr), 2 no daemon within the
+// timeout, 3 usage or local error.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "dds/motion_client.hpp"
+#include "drivers/cia402/drive_state.hpp"
+#include "tools/motionctl/recording.hpp"
+
+namespace {
+
+using motion::dds::CommandKind;
+using motion::dds::CommandRequest;
+using nlohmann::json;
+
+constexpr int kExitRejected = 1;
+constexpr int kExitNoDaemon = 2;
+constexpr int kExitError = 3;
+
+struct Global {
+  int domain = 0;
+  double timeout_s = 5.0;
+  bool json = false;
+  std::string pki;
+  std::string identity = "operator";
+  std::vector<std::string> interfaces{"127.0.0.1"};
+  std::vector<std::string> peers{"127.0.0.1"};
+};
+
+struct Exit {
+  int code;
+};
+
+motion::rt::Nanos nanos(double s) { return motion::rt::from_seconds(s); }
+
+const char* drive_state_name(std::uint8_t raw) {
+  using motion::drivers::cia402::DriveState;
+  return raw <= static_cast<std::uint8_t>(DriveState::kFault) ? motion::drivers::cia402::state_name(static_cast<DriveState>(raw))
+                                                               : "?";
+}
+
+class Session {
+ public:
+  Session(const Global& g, motion::dds::MotionClient::Options options = {}) : g_(g) {
+    motion::dds::ParticipantConfig pc;
+    pc.domain_id = g.domain;
+    pc.name = "motionctl";
+    pc.transport.udp_interfaces = g.interfaces;
+    pc.transport.initial_peers = g.peers;
+    if (!g.pki.empty()) pc.security = motion::dds::SecurityConfig::from_pki_dir(g.pki, g.identity);
+    participant_ = std::make_unique<motion::dds::Participant>(pc);
+    client_ = std::make_unique<motion::dds::MotionClient>(*participant_, std::move(options));
+    if (!client_->wait_for_daemon(nanos(g.timeout_s))) {
+      std::cerr << "motionctl: no motiond found on DDS domain " << g.domain << " within " << g.timeout_s << " s\n";
+      throw Exit{kExitNoDaemon};
+    }
+  }
+
+  motion::dds::MotionClient& client() { return *client_; }
+
+  motion::dds::StateSample state() {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(g_.timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (auto s = client_->latest_state(); s && !s->cycles.empty()) return *s;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::cerr << "motionctl: motiond publishes no state\n";
+    throw Exit{kExitNoDaemon};
+  }
+
+  void command(CommandRequest r) {
+    if (!client_->can_command()) {
+      std::cerr << "motionctl: this identity is not permitted to send commands\n";
+      throw Exit{kExitRejected};
+    }
+    auto reply = client_->send(std::move(r), nanos(g_.timeout_s));
+    if (!reply) {
+      std::cerr << "motionctl: no reply from motiond within " << g_.timeout_s << " s\n";
+      throw Exit{kExitNoDaemon};
+    }
+    if (g_.json) {
+      std::cout << json{{"accepted", reply->accepted},
+                        {"reason", motion::dds::reject_reason_name(reply->reason)},
+                        {"message", reply->message},
+                        {"request_id", reply->request_id}}
+                       .dump()
+                << "\n";
+    } else if (reply->accepted) {
+      std::cout << "accepted\n";
+    }
+    if (!reply->accepted) {
+      std::cerr << "motionctl: rejected (" << motion::dds::reject_reason_name(reply->reason) << "): " << reply->message << "\n";
+      throw Exit{kExitRejected};
+    }
+  }
+
+ private:
+  const Global& g_;
+  std::unique_ptr<motion::dds::Participant> participant_;
+  std::unique_ptr<motion::dds::MotionClient> client_;
+};
+
+json status_json(const motion::dds::StateSample& s, const std::optional<motion::dds::StatsSample>& stats) {
+  const auto& c = s.cycles.back();
+  json axes = json::array();
+  for (std::size_t i = 0; i < s.axis_names.size() && i < c.axis_count; ++i) {
+    const auto& a = c.axes[i];
+    axes.push_back({{"index", i},
+                    {"name", s.axis_names[i]},
+                    {"position_rad", a.position_rad},
+                    {"velocity_rad_s", a.velocity_rad_s},
+                    {"torque_nm", a.torque_nm},
+                    {"reference_rad", a.reference_rad},
+                    {"following_error_rad", a.following_error_rad},
+                    {"statusword", a.statusword},
+                    {"drive_state", drive_state_name(a.drive_state)},
+                    {"mode", a.mode}});
+  }
+  json j{{"group_state", motion::dds::group_state_name(s.group_state)}, {"cycle", c.cycle}, {"t_k_ns", c.t_k}, {"axes", axes}};
+  if (stats) {
+    j["stats"] = {{"cycles", stats->cycles},
+                  {"overruns", stats->overruns},
+                  {"wake_latency_p99_ns", stats->wake_latency.p99},
+                  {"wake_latency_max_ns", stats->wake_latency.max},
+                  {"state_queue_drops", stats->queue_drops.state},
+                  {"state_write_drops", stats->state_write_drops},
+                  {"commands_received", stats->commands_received},
+                  {"commands_rejected", stats->commands_rejected},
+                  {"law", stats->law},
+                  {"version", stats->version},
+                  {"config_hash", stats->config_hash}};
+  }
+  return j;
+}
+
+void print_status(const motion::dds::StateSample& s, const std::optional<motion::dds::StatsSample>& stats) {
+  const auto& c = s.cycles.back();
+  std::printf("group %s   cycle %llu", motion::dds::group_state_name(s.group_state), static_cast<unsigned long long>(c.cycle));
+  if (stats) {
+    std::printf("   wake p99 %.1f us   overruns %llu   drops %llu", static_cast<double>(stats->wake_latency.p99) / 1e3,
+                static_cast<unsigned long long>(stats->overruns),
+                static_cast<unsigned long long>(stats->queue_drops.state + stats->state_write_drops));
+  }
+  std::printf("\n%-3s %-12s %12s %12s %10s %12s %12s  %-22s %4s\n", "#", "axis", "q (rad)", "qd (rad/s)", "tau (Nm)",
+              "ref (rad)", "err (rad)", "drive", "mode");
+  for (std::size_t i = 0; i < s.axis_names.size() && i < c.axis_count; ++i) {
+    const auto& a = c.axes[i];
+    std::printf("%-3zu %-12s %12.6f %12.6f %10.3f %12.6f %12.3e  %-22s %4d\n", i, s.axis_names[i].c_str(), a.position_rad,
+                a.velocity_rad_s, a.torque_nm, a.reference_rad, a.following_error_rad, drive_state_name(a.drive_state), a.mode);
+  }
+}
+
+CommandRequest simple(CommandKind kind) {
+  CommandRequest r;
+  r.kind = static_cast<std::uint8_t>(kind);
+  return r;
+}
+
+std::uint8_t profile_code(const std::string& name) {
+  if (name == "quintic") return 0;
+  if (name == "trapezoidal") return 1;
+  if (name == "jerk_limited") return 2;
+  std::cerr << "motionctl: unknown profile '" << name << "' (quintic, trapezoidal, jerk_limited)\n";
+  throw Exit{kExitError};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Global g;
+  if (const char* d = std::getenv("MOTION_DDS_DOMAIN")) g.domain = std::atoi(d);
+  CLI::App app{"motionctl: status, commands and recordings of motiond over DDS"};
+  app.require_subcommand(1);
+  app.add_option("--domain", g.domain, "DDS domain id (env MOTION_DDS_DOMAIN)")->check(CLI::Range(0, 232));
+  app.add_option("--timeout", g.timeout_s, "seconds to wait for motiond and for replies")->check(CLI::PositiveNumber);
+  app.add_flag("--json", g.json, "machine-readable output");
+  app.add_option("--pki", g.pki, "DDS-Security PKI directory (tools/make-test-pki.sh layout); off if empty");
+  app.add_option("--identity", g.identity, "identity in the PKI directory");
+  app.add_option("--interface", g.interfaces, "UDPv4 interfaces (default 127.0.0.1)");
+  app.add_option("--peer", g.peers, "initial peers (default 127.0.0.1)");
+
+  auto* status = app.add_subcommand("status", "table of axes");
+  auto* watch = app.add_subcommand("watch", "live view, refreshed");
+  double watch_interval = 0.5;
+  int watch_count = 0;
+  watch->add_option("--interval", watch_interval, "seconds between refreshes")->check(CLI::PositiveNumber);
+  watch->add_option("--count", watch_count, "stop after N refreshes (0 = until interrupted)");
+  auto* enable = app.add_subcommand("enable", "enable the group");
+  auto* disable = app.add_subcommand("disable", "disable the group");
+  auto* stop = app.add_subcommand("stop", "quick stop (group stop)");
+  auto* reset = app.add_subcommand("reset", "fault reset");
+
+  auto* move = app.add_subcommand("move", "move axes to positions");
+  std::vector<std::string> move_axes;
+  std::vector<double> move_positions;
+  double move_v = 0.0, move_a = 0.0, move_j = 0.0;
+  std::string move_profile = "quintic";
+  move->add_option("--axis", move_axes, "axis name or index (repeat for several)")->required();
+  move->add_option("--position", move_positions, "target (rad), one per --axis")->required();
+  move->add_option("--velocity", move_v, "velocity limit (rad/s); 0 = the axis limit");
+  move->add_option("--acceleration", move_a, "acceleration limit (rad/s^2)");
+  move->add_option("--jerk", move_j, "jerk limit (rad/s^3)");
+  move->add_option("--profile", move_profile, "quintic, trapezoidal or jerk_limited");
+
+  auto* jog = app.add_subcommand("jog", "velocity jog with a deadman deadline");
+  std::vector<std::string> jog_axes;
+  std::vector<double> jog_velocities;
+  double jog_deadline_ms = 200.0;
+  jog->add_option("--axis", jog_axes, "axis name or index")->required();
+  jog->add_option("--velocity", jog_velocities, "rad/s, one per --axis")->required();
+  jog->add_option("--deadline-ms", jog_deadline_ms, "stop this long after receipt unless renewed");
+
+  auto* gains = app.add_subcommand("gains", "controller gains");
+  gains->require_subcommand(1);
+  auto* gains_get = gains->add_subcommand("get", "show the gains");
+  auto* gains_set = gains->add_subcommand("set", "set gains of axes");
+  std::vector<std::string> gain_axes;
+  motion::dds::AxisGains new_gains;
+  gains_set->add_option("--axis", gain_axes, "axis name or index")->required();
+  gains_set->add_option("--kp", new_gains.kp)->required();
+  gains_set->add_option("--ki", new_gains.ki)->required();
+  gains_set->add_option("--kd", new_gains.kd)->required();
+  gains_set->add_option("--kaw", new_gains.kaw);
+
+  auto* record = app.add_subcommand("record", "record every cycle of every axis to CSV");
+  double record_s = 5.0;
+  std::string record_out;
+  record->add_option("--duration", record_s, "seconds")->required()->check(CLI::PositiveNumber);
+  record->add_option("--out", record_out, "CSV file")->required();
+
+  auto* plot = app.add_subcommand("plot", "plot a recording (tracking, following error) to PNG");
+  std::string plot_in, plot_out;
+  plot->add_option("csv", plot_in, "recording")->required()->check(CLI::ExistingFile);
+  plot->add_option("--out", plot_out, "PNG file")->required();
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (plot->parsed()) {
+      motion::motionctl::plot_csv(plot_in, plot_out);
+      if (g.json) std::cout << json{{"png", plot_out}}.dump() << "\n";
+      return 0;
+    }
+    if (status->parsed()) {
+      Session s(g);
+      auto st = s.state();
+      auto stats = s.client().latest_stats();
+      if (g.json) {
+        std::cout << status_json(st, stats).dump(2) << "\n";
+      } else {
+        print_status(st, stats);
+      }
+      return 0;
+    }
+    if (watch->parsed()) {
+      Session s(g);
+      for (int i = 0; watch_count == 0 || i < watch_count; ++i) {
+        auto st = s.state();
+        if (g.json) {
+          std::cout << status_json(st, s.client().latest_stats()).dump() << std::endl;
+        } else {
+          std::printf("\033[H\033[2J");
+          print_status(st, s.client().latest_stats());
+          std::fflush(stdout);
+        }
+        std::this_thread::sleep_for(std::chrono::duration<double>(watch_interval));
+      }
+      return 0;
+    }
+    if (enable->parsed()) Session(g).command(simple(CommandKind::kEnable));
+    if (disable->parsed()) Session(g).command(simple(CommandKind::kDisable));
+    if (stop->parsed()) Session(g).command(simple(CommandKind::kQuickStop));
+    if (reset->parsed()) Session(g).command(simple(CommandKind::kFaultReset));
+    if (move->parsed()) {
+      CommandRequest r = simple(CommandKind::kMove);
+      r.axes = move_axes;
+      r.values = move_positions;
+      r.velocity_limit_rad_s = move_v;
+      r.acceleration_limit_rad_s2 = move_a;
+      r.jerk_limit_rad_s3 = move_j;
+      r.trajectory_type = profile_code(move_profile);
+      Session(g).command(r);
+    }
+    if (jog->parsed()) {
+      CommandRequest r = simple(CommandKind::kJog);
+      r.axes = jog_axes;
+      r.values = jog_velocities;
+      r.deadline_ns = motion::rt::from_seconds(jog_deadline_ms * 1e-3);
+      Session(g).command(r);
+    }
+    if (gains_set->parsed()) {
+      CommandRequest r = simple(CommandKind::kSetGains);
+      r.axes = gain_axes;
+      r.gains = new_gains;
+      Session(g).command(r);
+    }
+    if (gains_get->parsed()) {
+      Session s(g);
+      auto stats = s.client().latest_stats();
+      json axes = json::array();
+      for (std::size_t i = 0; i < stats->axis_names.size() && i < stats->gains.size(); ++i) {
+        const auto& k = stats->gains[i];
+        axes.push_back({{"name", stats->axis_names[i]}, {"kp", k.kp}, {"ki", k.ki}, {"kd", k.kd}, {"kaw", k.kaw}});
+        if (!g.json) std::printf("%-12s kp %10.4g  ki %10.4g  kd %10.4g  kaw %10.4g\n", stats->axis_names[i].c_str(), k.kp, k.ki, k.kd, k.kaw);
+      }
+      if (g.json) std::cout << json{{"law", stats->law}, {"axes", axes}}.dump(2) << "\n";
+      if (!g.json) std::printf("law %s\n", stats->law.c_str());
+    }
+    if (record->parsed()) {
+      std::mutex m;
+      std::vector<motion::dds::CycleTelemetry> cycles;
+      std::vector<std::string> names;
+      std::atomic<bool> recording{false};
+      motion::dds::MotionClient::Options o;
+      o.reliable_state = true;
+      o.state_depth = 256;
+      o.on_state = [&](const motion::dds::StateSample& s) {
+        if (!recording.load()) return;
+        std::lock_guard<std::mutex> lock(m);
+        if (names.empty()) names = s.axis_names;
+        cycles.insert(cycles.end(), s.cycles.begin(), s.cycles.end());
+      };
+      Session s(g, o);
+      recording = true;
+      const auto t0 = std::chrono::steady_clock::now();
+      const bool tty = isatty(STDERR_FILENO);
+      for (;;) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::size_t n;
+        {
+          std::lock_guard<std::mutex> lock(m);
+          n = cycles.size();
+        }
+        std::fprintf(stderr, "%srecording %.1f / %.1f s, %zu cycles%s", tty ? "\r" : "", std::min(elapsed, record_s), record_s, n,
+                     tty ? "   " : "\n");
+        if (elapsed >= record_s) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(tty ? 100 : 1000));
+      }
+      recording = false;
+      if (tty) std::fprintf(stderr, "\n");
+      std::lock_guard<std::mutex> lock(m);
+      std::uint64_t gaps = 0;
+      for (std::size_t i = 1; i < cycles.size(); ++i) gaps += cycles[i].cycle - cycles[i - 1].cycle - 1;
+      motion::motionctl::write_csv(record_out, names, cycles);
+      if (g.json) {
+        std::cout << json{{"out", record_out}, {"cycles", cycles.size()}, {"missing_cycles", gaps}, {"axes", names}}.dump() << "\n";
+      } else {
+        std::printf("%zu cycles of %zu axes to %s (%llu missing)\n", cycles.size(), names.size(), record_out.c_str(),
+                    static_cast<unsigned long long>(gaps));
+      }
+    }
+    return 0;
+  } catch (const Exit& e) {
+    return e.code;
+  } catch (const std::exception& e) {
+    std::cerr << "motionctl: " << e.what() << "\n";
+    return kExitError;
+  }
+}
