@@ -45,6 +45,8 @@ class MotiondDds {
 
   PublisherCounters publisher_counters() const noexcept;
   CommandCounters command_counters() const noexcept;
+  /// Readers matched on motiond/state (for logs: "recorder attached").
+  int state_readers() const { return publisher_->state_readers(); }
   CommandServer& commands() noexcept { return *commands_; }
   Participant& participant() noexcept { return *participant_; }
 

@@ -1,1 +1,2 @@
 add_subdirectory(motionctl)
+add_subdirectory(dds_bench)
