@@ -14,3 +14,5 @@ target_compile_definitions(dds_security_test PRIVATE MOTION_PKI_SCRIPT="${PROJEC
 motion_test(dds_motionctl_test LABELS integration SOURCES motionctl_test.cpp LIBS motion_dds_fake nlohmann_json::nlohmann_json)
 target_compile_definitions(dds_motionctl_test PRIVATE MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
 add_dependencies(dds_motionctl_test motionctl)
+
+motion_test(dds_loopback_test LABELS integration SOURCES loopback_only_test.cpp LIBS motion_dds_fake)

@@ -204,6 +204,27 @@ TEST_F(DdsTest, LateJoinerReceivesTheLastEvents) {
   for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(events[i].sequence, 8u + i);  // the last five of 1..12
 }
 
+TEST_F(DdsTest, JogStopsAtItsDeadmanDeadline) {
+  start_daemon();
+  MotionClient& c = start_client();
+  ASSERT_TRUE(c.wait_for_daemon(kDiscoveryTimeout));
+  accept(command(CommandKind::kEnable));
+  ASSERT_TRUE(state_is(GroupState::kEnabled));
+  CommandRequest j = command(CommandKind::kJog);
+  j.axes = {"shoulder"};
+  j.values = {0.5};
+  j.deadline_ns = 100 * rt::kNanosPerMilli;
+  accept(j);
+  ASSERT_TRUE(eventually([&] {
+    auto ev = c.events();
+    return std::any_of(ev.begin(), ev.end(), [](const rt::Event& e) { return e.code == rt::EventCode::kCommandDeadline; });
+  }));
+  ASSERT_TRUE(state_is(GroupState::kEnabled));
+  const double q = daemon_->position(0);
+  EXPECT_GT(q, 0.0);
+  EXPECT_LT(q, 0.5 * 0.5);  // at most the deadline plus latency's worth of travel, far from unbounded
+}
+
 TEST_F(DdsTest, GainsAndLawReachTheDaemonAndItsStats) {
   start_daemon();
   MotionClient& c = start_client();
