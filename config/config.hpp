@@ -61,7 +61,9 @@ struct AxisConfig {
 struct BusConfig {
   std::string name;
   std::string backend = "sim";        ///< sim
-  std::string plant = "rigid_2link";  ///< sim plant: rigid_2link
+  std::string plant = "rigid_2link";  ///< sim plant: rigid_2link, flexible_2link, chain
+  std::string robot;                  ///< plant chain: URDF or YAML robot file (relative to the config)
+  double joint_stiffness_nm_rad = 10000.0;  ///< plant flexible_2link: K1 = K2
   int substeps = 10;                  ///< RK4 steps per cycle
   std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order
@@ -80,12 +82,45 @@ struct PidConfig {
   std::vector<PidGainsConfig> gains;  ///< one per axis of the group, in group order
 };
 
+/// Computed torque: the outer loop's poles per axis, Kp = ωn², Kd = 2ζωn.
+struct CtcGainsConfig {
+  double natural_frequency_rad_s = 20.0;
+  double damping_ratio = 1.0;
+};
+
+/// Slotine–Li sliding variable r = ė + Λe and its damping K, per axis (robust and adaptive CTC).
+struct PassivityGainsConfig {
+  double lambda_rad_s = 10.0;
+  double k_nm_s = 50.0;
+};
+
+struct CtcConfig {
+  std::vector<CtcGainsConfig> gains;  ///< one per axis, in group order
+};
+
+struct RobustCtcConfig {
+  std::vector<PassivityGainsConfig> gains;
+  double rho = 1.0;       ///< bound on the parameter error the law is robust to
+  double epsilon = 0.01;  ///< boundary layer against chattering
+};
+
+struct AdaptiveCtcConfig {
+  std::vector<PassivityGainsConfig> gains;
+  double adaptation_gain = 1.0;  ///< Γ, the same for every parameter
+  bool torque_scale = true;      ///< regressor: one torque-scale factor per joint
+  bool constant_bias = true;     ///< regressor: one constant torque bias per joint
+};
+
 struct GroupConfig {
   std::string name;
   std::vector<std::string> axes;
-  std::string law = "pid";            ///< pid
+  std::string law = "pid";            ///< pid, ctc, robust_ctc, adaptive_ctc
   double velocity_filter_hz = 150.0;  ///< cut-off of the filtered-difference velocity estimate
+  bool friction_feedforward = false;  ///< add the axes' friction model at the reference velocity
   PidConfig pid;
+  CtcConfig ctc;
+  RobustCtcConfig robust_ctc;
+  AdaptiveCtcConfig adaptive_ctc;
 };
 
 /// A demonstration program the daemon runs on its own: move through waypoints and repeat.
@@ -105,6 +140,31 @@ struct RecorderConfig {
   std::string directory;  ///< empty: $STATE_DIRECTORY (systemd), else /var/lib/motiond
 };
 
+/// DDS-Security: PKI-DH authentication, signed governance and permissions, AES-GCM. The files
+/// are those tools/make-test-pki.sh writes into `pki_dir` for `identity`.
+struct DdsSecurityConfig {
+  bool enabled = false;
+  std::string pki_dir;
+  std::string identity = "motiond";
+};
+
+/// The non-RT DDS side: telemetry and commands. Traffic stays on shared memory and UDP on the
+/// listed interfaces (default: loopback only, no multicast).
+struct DdsConfig {
+  bool enabled = true;
+  int domain_id = 0;
+  std::string participant_name = "motiond";
+  bool shared_memory = true;
+  std::vector<std::string> udp_interfaces{"127.0.0.1"};
+  std::vector<std::string> initial_peers{"127.0.0.1"};
+  int state_decimation = 1;           ///< every Nth cycle into motiond/state
+  int state_batch = 10;               ///< cycles per motiond/state message
+  double joint_states_rate_hz = 100;  ///< rt/joint_states; 0 = off
+  double stats_rate_hz = 1.0;
+  std::string frame_id;
+  DdsSecurityConfig security;
+};
+
 /// E-stop inputs besides SIGUSR1 and the command: a file whose presence means "stop".
 struct EStopConfig {
   std::string input_file;  ///< empty: no file input
@@ -119,6 +179,7 @@ struct Config {
   std::vector<BusConfig> buses;
   std::vector<GroupConfig> groups;
   ProgramConfig program;
+  DdsConfig dds;
   RecorderConfig recorder;
   EStopConfig estop;
 };

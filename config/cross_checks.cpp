@@ -129,7 +129,7 @@ void check_buses(const Config& c, const NameTable& axes, Diagnostics& d) {
     const auto& kinds = plant_kinds();
     const auto kind = std::find_if(kinds.begin(), kinds.end(),
                                    [&bus](const PlantKind& k) { return k.name == bus.plant; });
-    if (bus.backend == "sim" && kind != kinds.end() && bus.axes.size() != kind->joints) {
+    if (bus.backend == "sim" && kind != kinds.end() && kind->joints != 0 && bus.axes.size() != kind->joints) {
       d.error(d.where(base), base,
               "plant '" + bus.plant + "' has " + std::to_string(kind->joints) +
                   " joints, so the bus needs as many axes; got " + std::to_string(bus.axes.size()));
@@ -170,13 +170,18 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
         }
       }
     }
-    const std::string gains = base + ".pid.gains";
-    if (group.law == "pid" && axes_ok && !d.failed(base + ".pid") &&
-        group.pid.gains.size() != group.axes.size()) {
+    // The active law's gain list has one entry per axis, in group order.
+    const std::size_t gain_count = group.law == "pid"          ? group.pid.gains.size()
+                                   : group.law == "ctc"        ? group.ctc.gains.size()
+                                   : group.law == "robust_ctc" ? group.robust_ctc.gains.size()
+                                                               : group.adaptive_ctc.gains.size();
+    const std::string law_key = base + "." + group.law;
+    const std::string gains = law_key + ".gains";
+    if (axes_ok && !d.failed(law_key) && !d.failed(base + ".law") && gain_count != group.axes.size()) {
       d.error(d.where(gains), gains,
-              "has " + std::to_string(group.pid.gains.size()) +
-                  (group.pid.gains.size() == 1 ? " gain set" : " gain sets") + " but the group has " +
-                  std::to_string(group.axes.size()) + " axes; give one per axis, in group order");
+              "has " + std::to_string(gain_count) + (gain_count == 1 ? " gain set" : " gain sets") +
+                  " but the group has " + std::to_string(group.axes.size()) +
+                  " axes; give one per axis, in group order");
     }
     const std::string filter = base + ".velocity_filter_hz";
     if (!d.failed(filter) && !d.failed("rt.period_us") && group.velocity_filter_hz >= nyquist_hz) {

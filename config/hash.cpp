@@ -90,6 +90,8 @@ std::string canonical_text(const Config& c) {
     k.put_string(p + "plant", b.plant);
     k.put(p + "substeps", b.substeps);
     k.put(p + "sync_period_us", b.sync_period_us);
+    k.put_string(p + "robot", b.robot);
+    k.put(p + "joint_stiffness_nm_rad", b.joint_stiffness_nm_rad);
     k.put_names(p + "axes", b.axes);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));
@@ -110,7 +112,44 @@ std::string canonical_text(const Config& c) {
       k.put(q + "kd", g.pid.gains[j].kd);
       k.put(q + "kaw", g.pid.gains[j].kaw);
     }
+    k.put(p + "friction_feedforward", g.friction_feedforward);
+    k.put(p + "ctc.gains.size", static_cast<std::int64_t>(g.ctc.gains.size()));
+    for (std::size_t j = 0; j < g.ctc.gains.size(); ++j) {
+      const std::string q = at(p + "ctc.gains", j) + ".";
+      k.put(q + "natural_frequency_rad_s", g.ctc.gains[j].natural_frequency_rad_s);
+      k.put(q + "damping_ratio", g.ctc.gains[j].damping_ratio);
+    }
+    const auto put_passivity = [&k](const std::string& key, const std::vector<PassivityGainsConfig>& gains) {
+      k.put(key + ".size", static_cast<std::int64_t>(gains.size()));
+      for (std::size_t j = 0; j < gains.size(); ++j) {
+        const std::string q = at(key, j) + ".";
+        k.put(q + "lambda_rad_s", gains[j].lambda_rad_s);
+        k.put(q + "k_nm_s", gains[j].k_nm_s);
+      }
+    };
+    put_passivity(p + "robust_ctc.gains", g.robust_ctc.gains);
+    k.put(p + "robust_ctc.rho", g.robust_ctc.rho);
+    k.put(p + "robust_ctc.epsilon", g.robust_ctc.epsilon);
+    put_passivity(p + "adaptive_ctc.gains", g.adaptive_ctc.gains);
+    k.put(p + "adaptive_ctc.adaptation_gain", g.adaptive_ctc.adaptation_gain);
+    k.put(p + "adaptive_ctc.torque_scale", g.adaptive_ctc.torque_scale);
+    k.put(p + "adaptive_ctc.constant_bias", g.adaptive_ctc.constant_bias);
   }
+  const DdsConfig& d = c.dds;
+  k.put("dds.enabled", d.enabled);
+  k.put("dds.domain_id", d.domain_id);
+  k.put_string("dds.participant_name", d.participant_name);
+  k.put("dds.shared_memory", d.shared_memory);
+  k.put_names("dds.udp_interfaces", d.udp_interfaces);
+  k.put_names("dds.initial_peers", d.initial_peers);
+  k.put("dds.state_decimation", d.state_decimation);
+  k.put("dds.state_batch", d.state_batch);
+  k.put("dds.joint_states_rate_hz", d.joint_states_rate_hz);
+  k.put("dds.stats_rate_hz", d.stats_rate_hz);
+  k.put_string("dds.frame_id", d.frame_id);
+  k.put("dds.security.enabled", d.security.enabled);
+  k.put_string("dds.security.pki_dir", d.security.pki_dir);
+  k.put_string("dds.security.identity", d.security.identity);
   const ProgramConfig& pr = c.program;
   k.put("program.enabled", pr.enabled);
   k.put_string("program.group", pr.group);

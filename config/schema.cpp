@@ -49,6 +49,25 @@ void read_recorder(MapReader& m, RecorderConfig& r) {
   m.optional("directory", r.directory, non_empty());
 }
 
+void read_dds(MapReader& m, DdsConfig& d) {
+  m.optional("enabled", d.enabled);
+  m.optional("domain_id", d.domain_id, in_range(0, 232));
+  m.optional("participant_name", d.participant_name, non_empty());
+  m.optional("shared_memory", d.shared_memory);
+  m.optional("udp_interfaces", d.udp_interfaces);
+  m.optional("initial_peers", d.initial_peers);
+  m.optional("state_decimation", d.state_decimation, in_range(1, 1000));
+  m.optional("state_batch", d.state_batch, in_range(1, 100));
+  m.optional("joint_states_rate_hz", d.joint_states_rate_hz, in_range(0.0, 1000.0));
+  m.optional("stats_rate_hz", d.stats_rate_hz, in_range(0.1, 100.0));
+  m.optional("frame_id", d.frame_id);
+  m.map("security", Need::kOptional, [&d](MapReader& s) {
+    s.optional("enabled", d.security.enabled);
+    s.read("pki_dir", d.security.enabled ? Need::kRequired : Need::kOptional, d.security.pki_dir, non_empty());
+    s.optional("identity", d.security.identity, non_empty());
+  });
+}
+
 void read_estop(MapReader& m, EStopConfig& e) { m.optional("input_file", e.input_file, non_empty()); }
 
 void read_log(MapReader& m, LogConfig& log) {
@@ -107,6 +126,8 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("plant", b.plant, one_of(plants));
   m.optional("substeps", b.substeps, in_range(1, kMaxSubsteps));
   m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
+  m.read("robot", b.plant == "chain" ? Need::kRequired : Need::kOptional, b.robot, non_empty());
+  m.optional("joint_stiffness_nm_rad", b.joint_stiffness_nm_rad, positive());
   m.required("axes", b.axes, min_items<std::string>(1));
 }
 
@@ -125,13 +146,52 @@ void read_pid(MapReader& m, PidConfig& pid) {
       [&pid](MapReader& item, std::size_t) { read_gains(item, pid.gains.emplace_back()); }, 1);
 }
 
+void read_ctc(MapReader& m, CtcConfig& c) {
+  m.list(
+      "gains", Need::kRequired,
+      [&c](MapReader& item, std::size_t) {
+        auto& g = c.gains.emplace_back();
+        item.required("natural_frequency_rad_s", g.natural_frequency_rad_s, positive());
+        item.required("damping_ratio", g.damping_ratio, positive());
+      },
+      1);
+}
+
+void read_passivity_gains(MapReader& m, std::vector<PassivityGainsConfig>& gains) {
+  m.list(
+      "gains", Need::kRequired,
+      [&gains](MapReader& item, std::size_t) {
+        auto& g = gains.emplace_back();
+        item.required("lambda_rad_s", g.lambda_rad_s, positive());
+        item.required("k_nm_s", g.k_nm_s, positive());
+      },
+      1);
+}
+
+void read_robust_ctc(MapReader& m, RobustCtcConfig& c) {
+  read_passivity_gains(m, c.gains);
+  m.optional("rho", c.rho, non_negative());
+  m.optional("epsilon", c.epsilon, positive());
+}
+
+void read_adaptive_ctc(MapReader& m, AdaptiveCtcConfig& c) {
+  read_passivity_gains(m, c.gains);
+  m.optional("adaptation_gain", c.adaptation_gain, non_negative());
+  m.optional("torque_scale", c.torque_scale);
+  m.optional("constant_bias", c.constant_bias);
+}
+
 void read_group(MapReader& m, GroupConfig& g) {
   m.required("name", g.name, non_empty());
   m.required("axes", g.axes, min_items<std::string>(1));
   m.optional("law", g.law, one_of(choices::kLaws));
   m.optional("velocity_filter_hz", g.velocity_filter_hz, positive());
-  m.map("pid", g.law == "pid" ? Need::kRequired : Need::kOptional,
-        [&g](MapReader& pid) { read_pid(pid, g.pid); });
+  m.optional("friction_feedforward", g.friction_feedforward);
+  const auto need = [&g](const char* law) { return g.law == law ? Need::kRequired : Need::kOptional; };
+  m.map("pid", need("pid"), [&g](MapReader& pid) { read_pid(pid, g.pid); });
+  m.map("ctc", need("ctc"), [&g](MapReader& c) { read_ctc(c, g.ctc); });
+  m.map("robust_ctc", need("robust_ctc"), [&g](MapReader& c) { read_robust_ctc(c, g.robust_ctc); });
+  m.map("adaptive_ctc", need("adaptive_ctc"), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
 }
 
 void read_program(MapReader& m, ProgramConfig& p) {
@@ -148,7 +208,7 @@ void read_program(MapReader& m, ProgramConfig& p) {
 }  // namespace
 
 const std::vector<PlantKind>& plant_kinds() {
-  static const std::vector<PlantKind> kinds{{"rigid_2link", 2}};
+  static const std::vector<PlantKind> kinds{{"rigid_2link", 2}, {"flexible_2link", 2}, {"chain", 0}};
   return kinds;
 }
 
@@ -174,6 +234,7 @@ Config read_config(const YAML::Node& root, Diagnostics& diag) {
   }
   top.map("recorder", Need::kOptional, [&config](MapReader& m) { read_recorder(m, config.recorder); });
   top.map("estop", Need::kOptional, [&config](MapReader& m) { read_estop(m, config.estop); });
+  top.map("dds", Need::kOptional, [&config](MapReader& m) { read_dds(m, config.dds); });
   for (auto& b : config.buses) {
     if (b.sync_period_us == 0) b.sync_period_us = config.rt.period_us;
   }

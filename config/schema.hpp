@@ -22,11 +22,12 @@ inline const std::vector<std::string> kClocks{"real", "sim"};
 inline const std::vector<std::string> kLogLevels{"trace", "debug", "info",    "warn",
                                                  "error", "critical", "off"};
 inline const std::vector<std::string> kBackends{"sim"};
-inline const std::vector<std::string> kLaws{"pid"};
+inline const std::vector<std::string> kLaws{"pid", "ctc", "robust_ctc", "adaptive_ctc"};
 inline const std::vector<std::string> kAntiWindup{"none", "conditional", "back_calculation"};
 }  // namespace choices
 
 /// A simulated plant and the number of joints it has; a bus on it must list that many axes.
+/// joints = 0: the robot file decides (checked when the daemon loads it).
 struct PlantKind {
   std::string name;
   std::size_t joints;

@@ -1,4 +1,4 @@
-motion_library(NAME motion_daemon DEPS motion_rt motion_control motion_drivers motion_config spdlog::spdlog nlohmann_json::nlohmann_json)
+motion_library(NAME motion_daemon DEPS motion_rt motion_control motion_control_io motion_drivers motion_config motion_dds spdlog::spdlog nlohmann_json::nlohmann_json)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)

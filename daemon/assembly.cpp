@@ -4,9 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/laws/pid.hpp"
-#include "control/models/two_link_arm.hpp"
-#include "control/plants/rigid_plant.hpp"
+#include "daemon/law_factory.hpp"
+#include "daemon/plant_factory.hpp"
 #include "drivers/sim/sim_bus.hpp"
 
 namespace motion::daemon {
@@ -17,28 +16,6 @@ const config::AxisConfig& find_axis(const config::Config& c, const std::string& 
     if (a.name == name) return a;
   }
   throw std::runtime_error("axis '" + name + "' is not defined");
-}
-
-/// A rigid plant together with the model it integrates (the plant only borrows it).
-class ModelPlant final : public control::Plant {
- public:
-  ModelPlant(std::unique_ptr<control::DynamicsModel> model, const control::JointFriction& friction)
-      : model_(std::move(model)), plant_(*model_, friction) {}
-  Eigen::Index dof() const noexcept override { return plant_.dof(); }
-  void reset(const control::JointVector& q, const control::JointVector& qd) noexcept override { plant_.reset(q, qd); }
-  void step(double dt, const control::JointVector& tau) noexcept override { plant_.step(dt, tau); }
-  const control::JointVector& position() const noexcept override { return plant_.position(); }
-  const control::JointVector& velocity() const noexcept override { return plant_.velocity(); }
-  double energy() noexcept override { return plant_.energy(); }
-
- private:
-  std::unique_ptr<control::DynamicsModel> model_;
-  control::RigidPlant plant_;
-};
-
-std::unique_ptr<control::DynamicsModel> make_model(const std::string& plant) {
-  if (plant == "rigid_2link") return std::make_unique<control::TwoLinkArm>();
-  throw std::runtime_error("unknown plant '" + plant + "'");
 }
 
 std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::BusConfig& b) {
@@ -55,7 +32,7 @@ std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::Bu
     auto& s = p.axes[i];
     s.name = a.name;
     s.encoder_counts_per_rev = a.encoder_counts_per_rev;
-    s.rated_torque_nm = a.torque_limit_nm;
+    s.rated_torque_nm = a.drive_rated_torque_nm;
     s.initial_position_rad = a.initial_position_rad;
     auto& f = friction.joint[i];
     f.coulomb_nm = a.friction.coulomb_nm;
@@ -63,23 +40,15 @@ std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::Bu
     f.stribeck_velocity_rad_s = a.friction.stribeck_velocity_rad_s;
     f.viscous_nm_s = a.friction.viscous_nm_s;
   }
-  auto plant = std::make_unique<ModelPlant>(make_model(b.plant), friction);
-  return std::make_unique<drivers::SimBus>(p, std::move(plant));
-}
-
-control::AntiWindup anti_windup(const std::string& name) {
-  if (name == "none") return control::AntiWindup::kNone;
-  if (name == "conditional") return control::AntiWindup::kConditional;
-  if (name == "back_calculation") return control::AntiWindup::kBackCalculation;
-  throw std::runtime_error("unknown anti_windup '" + name + "'");
+  return std::make_unique<drivers::SimBus>(p, make_plant(c, b, friction));
 }
 
 /// The law's model of the machine: the plant's model family of the bus the group's first axis is on.
 std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
   for (const auto& b : c.buses) {
     if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) != b.axes.end()) {
-      if (b.axes != g.axes) return nullptr;  // a model covers a whole bus's chain only
-      return make_model(b.plant);
+      if (b.axes != g.axes || b.backend != "sim") return nullptr;  // a model covers a whole simulated chain only
+      return make_model(c, b);
     }
   }
   return nullptr;
@@ -102,10 +71,6 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
     gp.index = static_cast<std::uint8_t>(gi);
     gp.dof = static_cast<Eigen::Index>(g.axes.size());
     gp.velocity_filter_hz = g.velocity_filter_hz;
-    control::PidConfig pid;
-    pid.torque_limit_nm.setZero(gp.dof);
-    pid.anti_windup = anti_windup(g.pid.anti_windup);
-    pid.gravity_feedforward = g.pid.gravity_feedforward;
     for (std::size_t i = 0; i < g.axes.size(); ++i) {
       const auto& a = find_axis(c, g.axes[i]);
       AxisLimits& l = gp.limits[i];
@@ -118,10 +83,6 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       l.following_error_rad = a.following_error_limit_rad;
       l.following_error_velocity_gain_s = a.following_error_velocity_gain_s;
       l.velocity_fault_rad_s = a.velocity_fault_rad_s;
-      pid.torque_limit_nm[static_cast<Eigen::Index>(i)] = a.torque_limit_nm;
-      if (i < g.pid.gains.size()) {
-        pid.axis[i] = {g.pid.gains[i].kp, g.pid.gains[i].ki, g.pid.gains[i].kd, g.pid.gains[i].kaw};
-      }
     }
     if (c.program.enabled && c.program.group == g.name) {
       ProgramParams& p = gp.program;
@@ -137,10 +98,7 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
         }
       }
     }
-    auto model = group_model(c, g);
-    if (g.law != "pid") throw std::runtime_error("group '" + g.name + "': law '" + g.law + "' is not available");
-    auto law = std::make_unique<control::PidController>(gp.dof, pid, model.get());
-    groups.push_back(std::make_unique<AxisGroup>(gp, std::move(model), std::move(law)));
+    groups.push_back(std::make_unique<AxisGroup>(gp, make_law(c, g, group_model(c, g))));
   }
 
   auto cycle = std::make_unique<MotionCycle>(std::move(buses), std::move(groups));

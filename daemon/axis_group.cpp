@@ -1,5 +1,7 @@
 #include "daemon/axis_group.hpp"
 
+#include "control/laws/pid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,9 +14,8 @@ using drivers::cia402::Goal;
 using rt::EventCode;
 using rt::Severity;
 
-AxisGroup::AxisGroup(const GroupParams& params, std::unique_ptr<control::DynamicsModel> model,
-                     std::unique_ptr<control::Controller> law)
-    : params_(params), model_(std::move(model)), law_(std::move(law)) {
+AxisGroup::AxisGroup(const GroupParams& params, LawBundle law)
+    : params_(params), bundle_(std::move(law)), law_(bundle_.law.get()) {
   if (!law_) throw std::invalid_argument("group '" + params_.name + "': no control law");
   if (law_->dof() != params_.dof) throw std::invalid_argument("group '" + params_.name + "': law and group differ in size");
   const Eigen::Index n = params_.dof;
@@ -45,6 +46,7 @@ void AxisGroup::set_state(GroupState next, drivers::EventSink& events) noexcept 
 void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcept {
   moving_ = false;
   pending_move_ = false;
+  jogging_ = false;
   dwelling_ = false;
   // A stop that ends in a fault must not be softened into a plain stop by a later request.
   if (state_ == GroupState::kStopping && after_stop_ == GroupState::kFault) after = GroupState::kFault;
@@ -60,7 +62,8 @@ void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit,
   start_stop(GroupState::kFault, events);
 }
 
-void AxisGroup::apply(const GroupCommand& c, drivers::EventSink& events) noexcept {
+void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, drivers::EventSink& events) noexcept {
+  now_ = t_k;
   switch (c.type) {
     case GroupCommand::Type::kEnable:
       if (state_ == GroupState::kDisabled) pending_enable_ = true;
@@ -86,18 +89,45 @@ void AxisGroup::apply(const GroupCommand& c, drivers::EventSink& events) noexcep
         set_state(GroupState::kDisabled, events);
       }
       break;
+    case GroupCommand::Type::kJog:
+      if (state_ == GroupState::kEnabled && !moving_) {
+        params_.program.enabled = false;
+        dwelling_ = false;
+        if (!jogging_) jog_velocity_.fill(0.0);  // a new jog session: unaddressed axes stand
+        jogging_ = true;
+        jog_expired_ = false;
+        jog_deadline_ = now_ + c.deadline_ns;  // each new jog command refreshes the deadman
+        for (Eigen::Index i = 0; i < params_.dof; ++i) {
+          if ((c.axis_mask >> i) & 1u) {
+            jog_velocity_[i] = std::clamp(c.velocity_rad_s[i], -params_.limits[i].velocity_rad_s, params_.limits[i].velocity_rad_s);
+          }
+        }
+      } else {
+        events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
+                    static_cast<double>(state_));
+      }
+      break;
+    case GroupCommand::Type::kSetGains:
+      set_gains(c, events);
+      break;
     case GroupCommand::Type::kMove:
       // An operator's move ends the demonstration program. A move starts from rest on the
       // current reference, so one that arrives during a segment waits for its end.
-      if (state_ == GroupState::kEnabled) {
+      if (state_ == GroupState::kEnabled && !jogging_) {
         params_.program.enabled = false;
         dwelling_ = false;
+        // Unaddressed axes keep their goal: the end of the running move, or where they are.
+        std::array<double, drivers::kMaxAxes> target{};
+        for (Eigen::Index i = 0; i < params_.dof; ++i) {
+          const double keep = moving_ ? trajectory_.goal()[i] : reference_.position[i];
+          target[i] = ((c.axis_mask >> i) & 1u) ? c.target_rad[i] : keep;
+        }
         if (moving_) {
           pending_move_ = true;
-          pending_target_ = c.target_rad;
+          pending_target_ = target;
           pending_duration_s_ = c.duration_s;
         } else {
-          plan_move(now_, c.target_rad, c.duration_s);
+          plan_move(now_, target, c.duration_s);
         }
       } else {
         events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
@@ -243,10 +273,61 @@ bool AxisGroup::ramp_to_standstill(double dt) noexcept {
   return still;
 }
 
+void AxisGroup::set_gains(const GroupCommand& c, drivers::EventSink& events) noexcept {
+  auto* pid = dynamic_cast<control::PidController*>(law_);  // no allocation; set-gains is PID's
+  if (pid == nullptr) {
+    events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
+                static_cast<double>(state_));
+    return;
+  }
+  control::PidConfig cfg = pid->config();
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    if ((c.axis_mask >> i) & 1u) {
+      cfg.axis[i].kp = c.gains.kp;
+      cfg.axis[i].ki = c.gains.ki;
+      cfg.axis[i].kd = c.gains.kd;
+      cfg.axis[i].kaw = c.gains.kaw;
+    }
+  }
+  pid->set_gains(cfg);
+}
+
+void AxisGroup::step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+  const double dt = rt::to_seconds(timing.period_ns);
+  if (!jog_expired_ && timing.t_k >= jog_deadline_) {
+    // FAULTS.md row 13: the streaming client went quiet; ramp to zero and report.
+    jog_expired_ = true;
+    jog_velocity_.fill(0.0);
+    events.post(Severity::kWarning, EventCode::kCommandDeadline, -1, rt::to_seconds(timing.t_k - jog_deadline_));
+  }
+  bool still = true;
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    const AxisLimits& lim = params_.limits[i];
+    double& v = reference_.velocity[i];
+    const double dv = lim.acceleration_rad_s2 * dt;
+    const double v_next = v + std::clamp(jog_velocity_[i] - v, -dv, dv);
+    reference_.acceleration[i] = (v_next - v) / dt;
+    reference_.position[i] += 0.5 * (v + v_next) * dt;
+    v = v_next;
+    // A jog stops at the soft limits, with the deceleration the axis can give.
+    const double braking = v * v / (2.0 * lim.acceleration_rad_s2);
+    if ((v > 0.0 && reference_.position[i] + braking >= lim.position_max_rad) ||
+        (v < 0.0 && reference_.position[i] - braking <= lim.position_min_rad)) {
+      jog_velocity_[i] = 0.0;
+    }
+    still = still && v == 0.0 && jog_velocity_[i] == 0.0;
+  }
+  if (still && jog_expired_) jogging_ = false;
+}
+
 void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
   const double dt = rt::to_seconds(timing.period_ns);
   switch (state_) {
     case GroupState::kEnabled:
+      if (jogging_) {
+        step_jog(timing, events);
+        break;
+      }
       step_program(timing, events);
       if (moving_) {
         trajectory_.sample(rt::to_seconds(timing.t_k - segment_start_), reference_);

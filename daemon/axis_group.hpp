@@ -10,6 +10,7 @@
 #include "control/trajectory/quintic.hpp"
 #include "daemon/cycle_sample.hpp"
 #include "daemon/group_command.hpp"
+#include "daemon/law_factory.hpp"
 #include "drivers/bus.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "rt/cycle_loop.hpp"
@@ -60,15 +61,14 @@ struct GroupParams {
 /// called from the cycle is RT-safe.
 class AxisGroup {
  public:
-  /// `model` is the law's own model of the machine (may be null); the group keeps it alive.
-  AxisGroup(const GroupParams& params, std::unique_ptr<control::DynamicsModel> model,
-            std::unique_ptr<control::Controller> law);
+  /// `law` comes with what it borrows (its model, its regressor); the group keeps them alive.
+  AxisGroup(const GroupParams& params, LawBundle law);
 
   /// Wires group axis `i` to its slots in a bus's process image. Set-up only.
   void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
 
-  /// Applies a command from the command ring. RT-safe.
-  void apply(const GroupCommand& command, drivers::EventSink& events) noexcept;
+  /// Applies a command from the command ring in the cycle of nominal time `t_k`. RT-safe.
+  void apply(const GroupCommand& command, rt::Nanos t_k, drivers::EventSink& events) noexcept;
 
   /// One cycle, after the buses' receive and before their transmit. `bus_fault` is true when
   /// any bus this group uses reported a fault this cycle. RT-safe.
@@ -98,13 +98,15 @@ class AxisGroup {
                  double duration_s) noexcept;
   void step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
   bool ramp_to_standstill(double dt_s) noexcept;
+  void step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  void set_gains(const GroupCommand& command, drivers::EventSink& events) noexcept;
   void compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
   void write_commands(const rt::CycleTiming& timing) noexcept;
   bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
 
   GroupParams params_;
-  std::unique_ptr<control::DynamicsModel> model_;
-  std::unique_ptr<control::Controller> law_;
+  LawBundle bundle_;
+  control::Controller* law_;
   std::array<const drivers::AxisFeedback*, drivers::kMaxAxes> feedback_{};
   std::array<drivers::AxisCommand*, drivers::kMaxAxes> command_{};
 
@@ -119,6 +121,10 @@ class AxisGroup {
   bool pending_move_ = false;
   std::array<double, drivers::kMaxAxes> pending_target_{};
   double pending_duration_s_ = 0.0;
+  bool jogging_ = false;
+  bool jog_expired_ = false;
+  rt::Nanos jog_deadline_ = 0;
+  std::array<double, drivers::kMaxAxes> jog_velocity_{};
   bool dwelling_ = false;
   std::size_t next_waypoint_ = 0;
   rt::Nanos segment_start_ = 0;

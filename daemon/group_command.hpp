@@ -19,12 +19,20 @@ struct GroupCommand {
     kMove,      ///< quintic to `target_rad` in `duration_s` from rest
     kShutdown,  ///< clean exit: stop, ramp torque to zero, disable, finish
     kEStop,     ///< like quick stop, then latched as a fault
+    kJog,       ///< velocity `velocity_rad_s` on the masked axes until `deadline_ns` after receipt
+    kSetGains,  ///< PID gains of the masked axes, swapped at this cycle boundary
   };
   Type type = Type::kDisable;
   std::uint8_t group = 0;
   std::uint64_t sequence = 0;
-  std::array<double, drivers::kMaxAxes> target_rad{};
-  double duration_s = 0.0;
+  std::uint8_t axis_mask = 0xFF;  ///< bit i: group axis i is addressed (move, jog, gains)
+  std::array<double, drivers::kMaxAxes> target_rad{};       ///< move: targets of the masked axes
+  std::array<double, drivers::kMaxAxes> velocity_rad_s{};   ///< jog: velocities of the masked axes
+  double duration_s = 0.0;                                  ///< move: at least this long
+  std::int64_t deadline_ns = 0;                             ///< jog: deadman, relative to receipt
+  struct Gains {
+    double kp = 0.0, ki = 0.0, kd = 0.0, kaw = 0.0;
+  } gains;
 };
 
 }  // namespace motion::daemon

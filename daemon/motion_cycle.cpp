@@ -7,6 +7,7 @@ MotionCycle::MotionCycle(std::vector<std::unique_ptr<drivers::Bus>> buses, std::
       images_(buses_.size()),
       groups_(std::move(groups)),
       commands_(std::make_unique<CommandQueue>()),
+      remote_commands_(std::make_unique<CommandQueue>()),
       samples_(std::make_unique<SampleQueue>()) {
   for (std::size_t i = 0; i < buses_.size(); ++i) images_[i].axis_count = buses_[i]->axis_count();
 }
@@ -45,14 +46,20 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
     shutdown_sent_ = true;
     for (auto& g : groups_) {
       events_.set_source(rt::EventSource::kGroup, g->params().index);
-      g->apply(GroupCommand{GroupCommand::Type::kShutdown, g->params().index, 0, {}, 0.0}, events_);
+      GroupCommand shutdown;
+      shutdown.type = GroupCommand::Type::kShutdown;
+      shutdown.group = g->params().index;
+      g->apply(shutdown, timing.t_k, events_);
     }
   }
+  // Local commands (e-stop) first; each queue has one producer, so there are two.
   GroupCommand command;
-  for (std::size_t n = 0; n < kMaxCommandsPerCycle && commands_->try_pop(command); ++n) {
-    if (command.group < groups_.size()) {
-      events_.set_source(rt::EventSource::kGroup, command.group);
-      groups_[command.group]->apply(command, events_);
+  for (CommandQueue* queue : {commands_.get(), remote_commands_.get()}) {
+    for (std::size_t n = 0; n < kMaxCommandsPerCycle && queue->try_pop(command); ++n) {
+      if (command.group < groups_.size()) {
+        events_.set_source(rt::EventSource::kGroup, command.group);
+        groups_[command.group]->apply(command, timing.t_k, events_);
+      }
     }
   }
   bool all_finished = true;

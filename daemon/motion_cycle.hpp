@@ -41,7 +41,10 @@ class MotionCycle final : public rt::CycleTask {
   const AxisGroup& group(std::size_t i) const noexcept { return *groups_[i]; }
 
   EventQueue& events() noexcept { return events_; }
+  /// Commands from the daemon's main thread (signals, e-stop input): its one producer.
   CommandQueue& commands() noexcept { return *commands_; }
+  /// Commands from the network side (DDS command server's worker thread): its one producer.
+  CommandQueue& remote_commands() noexcept { return *remote_commands_; }
   SampleQueue& samples() noexcept { return *samples_; }
 
   /// Cycles so far with no overrun and every bus reporting kOk (readiness for READY=1). Any thread.
@@ -57,6 +60,7 @@ class MotionCycle final : public rt::CycleTask {
   std::vector<std::unique_ptr<AxisGroup>> groups_;
   EventQueue events_;
   std::unique_ptr<CommandQueue> commands_;
+  std::unique_ptr<CommandQueue> remote_commands_;
   std::unique_ptr<SampleQueue> samples_;
   bool shutdown_sent_ = false;
   CycleSample sample_;

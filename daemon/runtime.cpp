@@ -13,6 +13,7 @@
 
 #include "config/hash.hpp"
 #include "daemon/assembly.hpp"
+#include "daemon/dds_link.hpp"
 #include "daemon/rt_self_check.hpp"
 #include "daemon/service_link.hpp"
 #include "daemon/stall_hook.hpp"
@@ -107,6 +108,18 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
 
   Supervisor supervisor(loop, *cycle, naming(config), config.log.status_interval_s);
   ServiceLink service(config, loop, *cycle, supervisor);
+  std::unique_ptr<DdsLink> dds;
+  if (config.dds.enabled) {
+    try {
+      dds = std::make_unique<DdsLink>(config, loop, *cycle);
+    } catch (const std::exception& e) {
+      spdlog::critical("start-up failed: dds: {}", e.what());
+      cycle->deactivate();
+      return 1;
+    }
+    supervisor.on_event = [&dds](const rt::Event& e) { dds->on_event(e); };
+    supervisor.on_sample = [&dds](const CycleSample& s) { dds->on_sample(s); };
+  }
 
   // The RT thread sets itself up, reports, then waits for the go (or the order to give up).
   std::promise<rt::RtReport> report_promise;
@@ -161,6 +174,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
     if (sig == SIGHUP || sig == SIGUSR1) service.on_signal(sig);
     supervisor.poll();
     service.tick();
+    if (dds) dds->tick();
     if (loop.finished()) break;
   }
   rt_thread.join();

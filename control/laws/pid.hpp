@@ -46,6 +46,7 @@ class PidController final : public Controller {
 
   /// Swaps gains at a cycle boundary; the integral is kept (bumpless). RT-safe.
   void set_gains(const PidConfig& config) noexcept { config_ = config; }
+  const PidConfig& config() const noexcept { return config_; }
   const JointVector& integral() const noexcept { return integral_; }
 
  private:

@@ -7,3 +7,12 @@ motion_test(motiond_cli_test LABELS integration
   LIBS motion_config nlohmann_json::nlohmann_json)
 target_compile_definitions(motiond_cli_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
 add_dependencies(motiond_cli_test motiond)
+
+motion_test(example_configs_test LABELS integration
+  SOURCES example_configs_test.cpp
+  LIBS motion_daemon)
+target_compile_definitions(example_configs_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
+
+motion_test(jog_deadline_test LABELS integration
+  SOURCES jog_deadline_test.cpp
+  LIBS motion_daemon)

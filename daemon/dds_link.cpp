@@ -1,0 +1,171 @@
+#include "daemon/dds_link.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "config/hash.hpp"
+#include "dds/motiond_dds.hpp"
+#include "drivers/cia402/drive_state.hpp"
+#include "rt/clock.hpp"
+
+namespace motion::daemon {
+namespace {
+
+dds::GroupState wire_state(GroupState s, bool moving) {
+  switch (s) {
+    case GroupState::kDisabled:
+    case GroupState::kFinished: return dds::GroupState::kDisabled;
+    case GroupState::kEnabling: return dds::GroupState::kEnabling;
+    case GroupState::kEnabled: return moving ? dds::GroupState::kMoving : dds::GroupState::kEnabled;
+    case GroupState::kStopping:
+    case GroupState::kShutdown: return dds::GroupState::kStopping;
+    case GroupState::kFault: return dds::GroupState::kFault;
+  }
+  return dds::GroupState::kDisabled;
+}
+
+dds::MotiondDdsSetup make_setup(const config::Config& c) {
+  dds::MotiondDdsSetup s;
+  const config::DdsConfig& d = c.dds;
+  s.participant.domain_id = d.domain_id;
+  s.participant.name = d.participant_name;
+  s.participant.transport.shared_memory = d.shared_memory;
+  s.participant.transport.udp_interfaces = d.udp_interfaces;
+  s.participant.transport.initial_peers = d.initial_peers;
+  if (d.security.enabled) {
+    s.participant.security = dds::SecurityConfig::from_pki_dir(d.security.pki_dir, d.security.identity);
+    s.participant.security.enabled = true;
+  }
+  s.telemetry.state_decimation = d.state_decimation;
+  s.telemetry.state_batch = d.state_batch;
+  s.telemetry.joint_states_rate_hz = d.joint_states_rate_hz;
+  s.telemetry.stats_rate_hz = d.stats_rate_hz;
+  s.telemetry.frame_id = d.frame_id;
+  s.period_ns = c.rt.period_us * rt::kNanosPerMicro;
+  const config::GroupConfig& g = c.groups.front();
+  for (const auto& name : g.axes) {
+    for (const auto& a : c.axes) {
+      if (a.name != name) continue;
+      s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
+                                   a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
+    }
+  }
+  s.validation.laws = {g.law};
+  return s;
+}
+
+/// A validated network command as the cycle takes it; false when the cycle has no such command.
+bool translate(const dds::Command& in, std::size_t axis_count, GroupCommand& out) {
+  out = GroupCommand{};
+  out.group = 0;
+  out.sequence = in.request_id;
+  out.axis_mask = 0;
+  for (std::size_t i = 0; i < in.axis_count; ++i) out.axis_mask = static_cast<std::uint8_t>(out.axis_mask | (1u << in.axes[i]));
+  if (in.axis_count == 0) out.axis_mask = static_cast<std::uint8_t>((1u << axis_count) - 1u);
+  for (std::size_t i = 0; i < in.axis_count; ++i) {
+    out.target_rad[in.axes[i]] = in.values[i];
+    out.velocity_rad_s[in.axes[i]] = in.values[i];
+  }
+  switch (in.kind) {
+    case dds::CommandKind::kEnable: out.type = GroupCommand::Type::kEnable; return true;
+    case dds::CommandKind::kDisable: out.type = GroupCommand::Type::kDisable; return true;
+    case dds::CommandKind::kQuickStop: out.type = GroupCommand::Type::kQuickStop; return true;
+    case dds::CommandKind::kFaultReset: out.type = GroupCommand::Type::kFaultReset; return true;
+    case dds::CommandKind::kMove: out.type = GroupCommand::Type::kMove; return true;
+    case dds::CommandKind::kJog:
+      out.type = GroupCommand::Type::kJog;
+      out.deadline_ns = in.deadline_ns;
+      return true;
+    case dds::CommandKind::kSetGains:
+      out.type = GroupCommand::Type::kSetGains;
+      out.gains = {in.gains.kp, in.gains.ki, in.gains.kd, in.gains.kaw};
+      return true;
+    case dds::CommandKind::kTrajectory:
+    case dds::CommandKind::kSetLaw: return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle& cycle)
+    : loop_(loop),
+      cycle_(cycle),
+      config_hash_(config::config_hash(config)),
+      law_(config.groups.front().law),
+      report_(std::make_unique<dds::StatsReport>()) {
+  const std::size_t axis_count = config.groups.front().axes.size();
+  auto handler = [this, axis_count](const dds::Command& command) {
+    GroupCommand c;
+    if (!translate(command, axis_count, c)) return false;  // answered "busy"; see the reply log
+    if (!cycle_.remote_commands().try_push(c)) {
+      ++commands_dropped_;
+      return false;
+    }
+    return true;
+  };
+  auto observer = [](const dds::CommandRequest& request, const dds::Reply& reply) {
+    if (reply.accepted) {
+      spdlog::info("command {} #{} from {}: accepted", static_cast<int>(request.kind), request.request_id, request.client_id);
+    } else {
+      spdlog::warn("command {} #{} from {}: rejected: {}: {}", static_cast<int>(request.kind), request.request_id,
+                   request.client_id, dds::reject_reason_name(reply.reason), reply.message);
+    }
+  };
+  dds_ = std::make_unique<dds::MotiondDds>(make_setup(config), handler, observer);
+  spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
+               config.dds.domain_id);
+}
+
+DdsLink::~DdsLink() = default;
+
+void DdsLink::on_sample(const CycleSample& s) {
+  if (s.group != 0) return;  // the DDS side speaks for the first group
+  dds::CycleTelemetry t;
+  t.cycle = s.cycle;
+  t.t_k = s.t_k;
+  t.measured = s.t_k;
+  moving_ = false;
+  for (std::size_t i = 0; i < s.axis_count; ++i) moving_ = moving_ || s.reference_velocity_rad_s[i] != 0.0;
+  t.group_state = wire_state(s.state, moving_);
+  t.axis_count = s.axis_count;
+  for (std::size_t i = 0; i < s.axis_count && i < t.axes.size(); ++i) {
+    auto& a = t.axes[i];
+    a.position_rad = s.position_rad[i];
+    a.velocity_rad_s = s.velocity_rad_s[i];
+    a.torque_nm = s.torque_nm[i];
+    a.reference_rad = s.reference_rad[i];
+    a.following_error_rad = s.following_error_rad[i];
+    a.statusword = s.statusword[i];
+    a.drive_state = static_cast<std::uint8_t>(drivers::cia402::decode_state(s.statusword[i]));
+    a.mode = static_cast<std::int8_t>(s.mode[i]);
+  }
+  last_state_ = s.state;
+  dds_->publish_cycle(t);
+}
+
+void DdsLink::on_event(const rt::Event& event) { dds_->publish_event(event); }
+
+void DdsLink::tick() {
+  const rt::Nanos now = rt::monotonic_now();
+  if (!dds_->stats_due(now)) {
+    dds_->flush();
+    return;
+  }
+  dds::StatsReport* report = report_.get();
+  report->stamp = now;
+  report->period = loop_.config().period_ns;
+  loop_.read_full_stats(report->loop);  // unchanged when nothing new: the last copy stays
+  report->drops.state = cycle_.samples().dropped();
+  report->drops.event = cycle_.events().dropped();
+  report->drops.command = commands_dropped_;
+  report->config_hash = config_hash_;
+  report->version = "motiond 0.1.0";
+  report->law = law_;
+  report->group_state = wire_state(last_state_, moving_);
+  dds_->publish_stats(*report);
+  dds_->flush();
+}
+
+}  // namespace motion::daemon

@@ -1,0 +1,69 @@
+// Every shipped example configuration loads, and runs its program on simulated time without a
+// fault, tracking well inside its following-error limits.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "config/loader.hpp"
+#include "daemon/assembly.hpp"
+#include "rt/clock.hpp"
+
+namespace motion {
+namespace {
+
+std::vector<std::string> example_files() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(MOTION_EXAMPLES_DIR)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class ExampleConfig : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExampleConfig, LoadsAndRunsItsProgramWithoutFaults) {
+  const config::Config cfg = config::load_file(GetParam());
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  rt::SimClock clock;
+  rt::LoopConfig loop_cfg = daemon::loop_config(cfg, 6.0);
+  rt::CycleLoop loop(clock, loop_cfg, *cycle);
+  loop.run();
+
+  rt::Event e;
+  int faults = 0;
+  while (cycle->events().pop(e)) {
+    if (e.severity == rt::Severity::kFault) {
+      ++faults;
+      ADD_FAILURE() << "fault " << rt::event_name(e.code) << " at cycle " << e.cycle << " axis " << e.axis
+                    << " value " << e.value << " limit " << e.limit;
+    }
+  }
+  EXPECT_EQ(faults, 0);
+  for (std::size_t g = 0; g < cycle->group_count(); ++g) {
+    EXPECT_EQ(cycle->group(g).state(), daemon::GroupState::kFinished);
+    const auto& axes = cfg.groups[g].axes;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const auto it = std::find_if(cfg.axes.begin(), cfg.axes.end(), [&](const auto& a) { return a.name == axes[i]; });
+      ASSERT_NE(it, cfg.axes.end());
+      const double rms = cycle->group(g).rms_error(i);
+      EXPECT_GT(rms, 0.0) << axes[i];
+      EXPECT_LT(rms, 0.1 * it->following_error_limit_rad) << axes[i];
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleConfig, ::testing::ValuesIn(example_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace motion
