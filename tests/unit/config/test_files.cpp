@@ -78,7 +78,12 @@ TEST(Document, TopLevelMustBeAMap) {
 
 TEST(Document, OnlyOneDocument) {
   const std::string yaml = default_text() + "---\nclock: sim\n";
-  expect_single_error(yaml, locate_after(yaml, "---\n"), "", "only one YAML document");
+  expect_single_error(yaml, locate(yaml, "---"), "", "only one YAML document");
+}
+
+TEST(Document, AStrayCommaIsASyntaxErrorNotAHang) {
+  // yaml-cpp's LoadAll never returns on this input; the loader must stop and point at it.
+  expect_single_error(" ,", {1, 2}, "", "YAML syntax error: unexpected ','");
 }
 
 TEST(Document, KeysMustBeNames) {

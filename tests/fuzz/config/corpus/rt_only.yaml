@@ -1,0 +1,3 @@
+rt:
+  period_us: 125
+  shift_us: 40
