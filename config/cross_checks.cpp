@@ -79,10 +79,12 @@ void check_buses(const Config& c, const NameTable& axes, Diagnostics& d) {
       const std::string path = index_path(base, k);
       const std::string& name = bus.axes[k];
       if (!axes.find(name)) {
-        d.error(d.where(path), path, "unknown axis '" + name + "'" + did_you_mean(name, axes.names()));
+        d.error(d.where(path), path,
+                "unknown axis '" + name + "'" + did_you_mean(name, axes.names()));
         continue;
       }
-      const auto [it, fresh] = claimed.try_emplace(name, Claim{"bus '" + bus.name + "'", d.where(path)});
+      const auto [it, fresh] =
+          claimed.try_emplace(name, Claim{"bus '" + bus.name + "'", d.where(path)});
       if (!fresh) {
         d.error(d.where(path), path,
                 "axis '" + name + "' is already on " + it->second.owner + " (" +
@@ -138,15 +140,15 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
         group.pid.gains.size() != group.axes.size()) {
       d.error(d.where(gains), gains,
               "has " + std::to_string(group.pid.gains.size()) +
-                  (group.pid.gains.size() == 1 ? " gain set" : " gain sets") + " but the group has " +
-                  std::to_string(group.axes.size()) + " axes; give one per axis, in group order");
+                  (group.pid.gains.size() == 1 ? " gain set" : " gain sets") +
+                  " but the group has " + std::to_string(group.axes.size()) +
+                  " axes; give one per axis, in group order");
     }
     const std::string filter = base + ".velocity_filter_hz";
     if (!d.failed(filter) && !d.failed("rt.period_us") && group.velocity_filter_hz >= nyquist_hz) {
       d.error(d.where(filter), filter,
-              "must be below the Nyquist frequency of rt.period_us (" +
-                  format_number(nyquist_hz) + " Hz), got " +
-                  format_number(group.velocity_filter_hz));
+              "must be below the Nyquist frequency of rt.period_us (" + format_number(nyquist_hz) +
+                  " Hz), got " + format_number(group.velocity_filter_hz));
     }
   }
 }

@@ -23,7 +23,8 @@ class Canonical {
   }
   void put_names(const std::string& key, const std::vector<std::string>& names) {
     put(key + ".size", static_cast<std::int64_t>(names.size()));
-    for (std::size_t i = 0; i < names.size(); ++i) put_string(key + "[" + std::to_string(i) + "]", names[i]);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      put_string(key + "[" + std::to_string(i) + "]", names[i]);
   }
   std::string take() { return std::move(out_); }
 
@@ -31,7 +32,9 @@ class Canonical {
   std::string out_;
 };
 
-std::string at(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+std::string at(const std::string& base, std::size_t i) {
+  return base + "[" + std::to_string(i) + "]";
+}
 
 }  // namespace
 

@@ -1,5 +1,8 @@
 #include "config/loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -7,9 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
 
 #include "config/schema.hpp"
 #include "config/yaml_reader.hpp"

@@ -24,7 +24,7 @@ namespace {
 constexpr std::int64_t kMinPeriodUs = 50;       // 20 kHz: beyond what a Linux thread keeps
 constexpr std::int64_t kMaxPeriodUs = 100'000;  // 10 Hz
 constexpr int kMaxPriority = 99;
-constexpr int kMaxCpu = 1023;                   // CPU_SETSIZE − 1
+constexpr int kMaxCpu = 1023;  // CPU_SETSIZE − 1
 constexpr int kMaxStackPrefaultKib = 64 * 1024;
 constexpr int kMaxSubsteps = 1000;
 

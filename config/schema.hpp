@@ -19,7 +19,7 @@ namespace motion::config {
 /// loader then accepts it, and the daemon must map it to an implementation.
 namespace choices {
 inline const std::vector<std::string> kClocks{"real", "sim"};
-inline const std::vector<std::string> kLogLevels{"trace", "debug", "info",    "warn",
+inline const std::vector<std::string> kLogLevels{"trace", "debug",    "info", "warn",
                                                  "error", "critical", "off"};
 inline const std::vector<std::string> kBackends{"sim"};
 inline const std::vector<std::string> kLaws{"pid"};

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -46,8 +46,9 @@ bool is_bool_text(const std::string& s, bool& value) {
 bool is_non_finite_text(std::string_view s) {
   if (!s.empty() && (s.front() == '+' || s.front() == '-')) s.remove_prefix(1);
   std::string lower(s);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  });
   return lower == ".nan" || lower == ".inf" || lower == "nan" || lower == "inf" ||
          lower == "infinity";
 }
@@ -185,8 +186,8 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path, 
   return false;
 }
 
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::int64_t& out, Diagnostics& diag) {
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::int64_t& out,
+               Diagnostics& diag) {
   if (numeric_candidate(node)) {
     switch (parse_integer(node.Scalar(), out)) {
       case NumberParse::kOk:
@@ -243,8 +244,8 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path, 
   return false;
 }
 
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::string& out, Diagnostics& diag) {
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::string& out,
+               Diagnostics& diag) {
   if (node.IsScalar()) {
     out = node.Scalar();
     return true;
@@ -253,8 +254,7 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path,
   return false;
 }
 
-MapReader::MapReader(const YAML::Node& node, std::string path, Location where,
-                     Diagnostics& diag)
+MapReader::MapReader(const YAML::Node& node, std::string path, Location where, Diagnostics& diag)
     : path_(std::move(path)), where_(where), diag_(diag) {
   diag_.remember(path_, where_);
   if (node.IsDefined() && node.IsNull()) {

@@ -94,8 +94,8 @@ template <class T>
 Check<std::vector<T>> min_items(std::size_t n) {
   return [n](const std::vector<T>& v) -> std::optional<std::string> {
     if (v.size() >= n) return std::nullopt;
-    return "must have at least " + std::to_string(n) + (n == 1 ? " item" : " items") +
-           ", got " + std::to_string(v.size());
+    return "must have at least " + std::to_string(n) + (n == 1 ? " item" : " items") + ", got " +
+           std::to_string(v.size());
   };
 }
 
@@ -109,20 +109,20 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path, 
                Diagnostics& diag);
 bool read_node(const YAML::Node& node, Location where, const std::string& path, int& out,
                Diagnostics& diag);
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::int64_t& out, Diagnostics& diag);
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::int64_t& out,
+               Diagnostics& diag);
 bool read_node(const YAML::Node& node, Location where, const std::string& path, double& out,
                Diagnostics& diag);
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::string& out, Diagnostics& diag);
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::string& out,
+               Diagnostics& diag);
 
 /// Where a node's errors belong: its own mark, or `fallback` when it has none (a null value
 /// such as `key:` with nothing after it is marked at the next token, not at the key).
 Location value_location(const YAML::Node& node, Location fallback);
 
 template <class T>
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::vector<T>& out, Diagnostics& diag) {
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::vector<T>& out,
+               Diagnostics& diag) {
   if (!node.IsSequence()) {
     diag.error(where, path, "expected a sequence, got " + describe(node));
     return false;
@@ -188,8 +188,7 @@ class MapReader {
   /// with nothing under it) reads as an empty map. True if the map was there.
   bool map(std::string_view key, Need need, const std::function<void(MapReader&)>& fn);
   /// A sequence of maps: `fn(item, index)` reads each item. True if the sequence was there.
-  bool list(std::string_view key, Need need,
-            const std::function<void(MapReader&, std::size_t)>& fn,
+  bool list(std::string_view key, Need need, const std::function<void(MapReader&, std::size_t)>& fn,
             std::size_t min_items = 0);
 
   bool has(std::string_view key) const;
@@ -218,8 +217,8 @@ class MapReader {
   Diagnostics& diag_;
   bool is_map_ = false;
   bool finished_ = false;
-  std::vector<Entry> entries_;       ///< first occurrence of each key, in source order
-  std::vector<std::string> known_;   ///< every key a read asked for
+  std::vector<Entry> entries_;      ///< first occurrence of each key, in source order
+  std::vector<std::string> known_;  ///< every key a read asked for
 };
 
 }  // namespace motion::config

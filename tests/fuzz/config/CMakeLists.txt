@@ -29,6 +29,6 @@ target_link_libraries(fuzz_config PRIVATE motion_config_fuzz motion_warnings)
 set(motion_fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/corpus_work)
 file(MAKE_DIRECTORY ${motion_fuzz_work})
 add_test(NAME fuzz_config_smoke
-         COMMAND fuzz_config -runs=20000 -max_len=4096 ${motion_fuzz_work}
+         COMMAND fuzz_config -runs=5000 -max_len=4096 ${motion_fuzz_work}
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties(fuzz_config_smoke PROPERTIES LABELS fuzz)

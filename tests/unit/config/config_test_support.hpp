@@ -22,13 +22,16 @@ inline std::string read_text(const std::string& path) {
   return out.str();
 }
 
-inline std::string default_path() { return std::string(MOTION_CONFIG_SOURCE_DIR) + "/motiond.yaml"; }
+inline std::string default_path() {
+  return std::string(MOTION_CONFIG_SOURCE_DIR) + "/motiond.yaml";
+}
 
 inline std::string default_text() { return std::string(embedded_default_yaml()); }
 
 /// `text` with the single occurrence of `from` replaced; fails the test if it is not unique,
 /// so an edit of motiond.yaml cannot silently make a test edit nothing.
-inline std::string replace_once(const std::string& text, std::string_view from, std::string_view to) {
+inline std::string replace_once(const std::string& text, std::string_view from,
+                                std::string_view to) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "not found: " << from;
   if (at == std::string::npos) return text;
@@ -77,7 +80,8 @@ inline Place locate_after(const std::string& text, std::string_view needle, int 
 }
 
 /// The errors load_string reports; empty if it loads.
-inline std::vector<ConfigError> errors_of(const std::string& yaml, const std::string& name = "t.yaml") {
+inline std::vector<ConfigError> errors_of(const std::string& yaml,
+                                          const std::string& name = "t.yaml") {
   try {
     (void)load_string(yaml, name);
   } catch (const ConfigException& e) {
@@ -107,7 +111,8 @@ inline void expect_single_error(const std::string& yaml, Place where, const std:
 }
 
 /// The error for `key` among several, or nullptr.
-inline const ConfigError* find_error(const std::vector<ConfigError>& errors, const std::string& key) {
+inline const ConfigError* find_error(const std::vector<ConfigError>& errors,
+                                     const std::string& key) {
   const auto it = std::find_if(errors.begin(), errors.end(),
                                [&key](const ConfigError& e) { return e.key == key; });
   return it == errors.end() ? nullptr : &*it;

@@ -68,15 +68,14 @@ TEST(CrossCheck, BusAxisMustExist) {
 }
 
 TEST(CrossCheck, AnAxisIsOnExactlyOneBus) {
-  const std::string yaml =
-      replace_once(default_text(), kBusAxes,
-                   "    axes: [shoulder, elbow]\n  - name: sim1\n    axes: [elbow, shoulder]\n\ngroups:");
+  const std::string yaml = replace_once(
+      default_text(), kBusAxes,
+      "    axes: [shoulder, elbow]\n  - name: sim1\n    axes: [elbow, shoulder]\n\ngroups:");
   const auto errors = errors_of(yaml);
   ASSERT_EQ(errors.size(), 2U) << test::dump(errors);
   expect_error(errors, "buses[1].axes[0]", locate(yaml, "elbow, shoulder"),
                "axis 'elbow' is already on bus 'sim0' (" + at_text(locate(yaml, "elbow]")) + ")");
-  expect_error(errors, "buses[1].axes[1]", locate(yaml, "shoulder]"),
-               "already on bus 'sim0'");
+  expect_error(errors, "buses[1].axes[1]", locate(yaml, "shoulder]"), "already on bus 'sim0'");
 }
 
 TEST(CrossCheck, AnAxisOnNoBus) {
@@ -148,11 +147,13 @@ TEST(CrossCheck, AtMostTheProcessImageOfAxes) {
   for (std::size_t i = 0; i <= kMaxAxes; ++i) {
     const std::string name = "j" + std::to_string(i);
     axes += "  - {name: " + name +
-            ", torque_limit_nm: 1, velocity_limit_rad_s: 1, position_min_rad: -1, position_max_rad: 1}\n";
+            ", torque_limit_nm: 1, velocity_limit_rad_s: 1, position_min_rad: -1, "
+            "position_max_rad: 1}\n";
     names += (i == 0 ? "" : ", ") + name;
   }
   const std::string yaml = "axes:\n" + axes + "buses:\n  - {name: b, plant: rigid_2link, axes: [" +
-                           names + "]}\ngroups:\n  - {name: g, axes: [j0], pid: {gains: [{kp: 1}]}}\n";
+                           names +
+                           "]}\ngroups:\n  - {name: g, axes: [j0], pid: {gains: [{kp: 1}]}}\n";
   const auto errors = errors_of(yaml);
   expect_error(errors, "axes", locate(yaml, "- {name: j0"),
                "at most " + std::to_string(kMaxAxes) + " axes are supported, got " +

@@ -194,7 +194,8 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
   Config shape;
   shape.axes.resize(c.axes.size());
   shape.buses.resize(c.buses.size());
-  for (std::size_t i = 0; i < c.buses.size(); ++i) shape.buses[i].axes.resize(c.buses[i].axes.size());
+  for (std::size_t i = 0; i < c.buses.size(); ++i)
+    shape.buses[i].axes.resize(c.buses[i].axes.size());
   shape.groups.resize(c.groups.size());
   for (std::size_t i = 0; i < c.groups.size(); ++i) {
     shape.groups[i].axes.resize(c.groups[i].axes.size());

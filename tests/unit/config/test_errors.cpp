@@ -41,10 +41,10 @@ TEST_P(SyntaxError, IsReportedAtTheOffendingCharacter) {
 
 INSTANTIATE_TEST_SUITE_P(
     Loader, SyntaxError,
-    ::testing::Values(SyntaxCase{"priority: 80 ", "priority: @80 ", "@80"},   // reserved indicator
+    ::testing::Values(SyntaxCase{"priority: 80 ", "priority: @80 ", "@80"},  // reserved indicator
                       SyntaxCase{"  status_interval_s", "\tstatus_interval_s", "\tstatus"},  // tab
-                      SyntaxCase{"level: info", "level: info: loud", ": loud"},      // a: b: c
-                      SyntaxCase{"group: arm", "group: *nowhere", "*nowhere"}));     // bad alias
+                      SyntaxCase{"level: info", "level: info: loud", ": loud"},   // a: b: c
+                      SyntaxCase{"group: arm", "group: *nowhere", "*nowhere"}));  // bad alias
 
 // --- unknown keys ---------------------------------------------------------------------------
 
@@ -81,8 +81,7 @@ TEST(UnknownKey, WithoutANearKeyHasNoSuggestion) {
 // --- duplicate keys -------------------------------------------------------------------------
 
 TEST(DuplicateKey, IsReportedAtTheSecondWithThePlaceOfTheFirst) {
-  const std::string yaml =
-      replace_once(default_text(), "  cpu: -1", "  priority: 90\n  cpu: -1");
+  const std::string yaml = replace_once(default_text(), "  cpu: -1", "  priority: 90\n  cpu: -1");
   const Place first = locate(yaml, "priority: 80");
   expect_single_error(yaml, locate(yaml, "priority: 90"), "rt.priority",
                       "duplicate key; first defined at line " + std::to_string(first.line) +
@@ -90,8 +89,8 @@ TEST(DuplicateKey, IsReportedAtTheSecondWithThePlaceOfTheFirst) {
 }
 
 TEST(DuplicateKey, InAFlowMap) {
-  const std::string yaml = replace_once(default_text(), "{coulomb_nm: 0.5,",
-                                        "{coulomb_nm: 0.5, coulomb_nm: 0.7,");
+  const std::string yaml =
+      replace_once(default_text(), "{coulomb_nm: 0.5,", "{coulomb_nm: 0.5, coulomb_nm: 0.7,");
   const Place first = locate(yaml, "coulomb_nm: 0.5");
   expect_single_error(yaml, locate(yaml, "coulomb_nm: 0.7"), "axes[1].friction.coulomb_nm",
                       "first defined at line " + std::to_string(first.line) + ", column " +
@@ -106,16 +105,20 @@ TEST(DuplicateKey, OfAWholeSection) {
 // --- missing keys ---------------------------------------------------------------------------
 
 TEST(MissingKey, IsReportedAtTheMapThatLacksIt) {
-  const std::string yaml = replace_once(default_text(), "    position_max_rad: 3.2\n    following_error_limit_rad: 0.2\n    encoder_counts_per_rev: 131072\n    initial_position_rad: 0.0\n    friction: {coulomb_nm: 2.0",
-                                        "    following_error_limit_rad: 0.2\n    encoder_counts_per_rev: 131072\n    initial_position_rad: 0.0\n    friction: {coulomb_nm: 2.0");
+  const std::string yaml = replace_once(
+      default_text(),
+      "    position_max_rad: 3.2\n    following_error_limit_rad: 0.2\n    encoder_counts_per_rev: "
+      "131072\n    initial_position_rad: 0.0\n    friction: {coulomb_nm: 2.0",
+      "    following_error_limit_rad: 0.2\n    encoder_counts_per_rev: 131072\n    "
+      "initial_position_rad: 0.0\n    friction: {coulomb_nm: 2.0");
   // The item's map begins at its first key, after "- ".
   expect_single_error(yaml, locate_after(yaml, "  - ", 0), "axes[0].position_max_rad",
                       "missing required key 'position_max_rad'");
 }
 
 TEST(MissingKey, AxisName) {
-  const std::string yaml = replace_once(default_text(), "  - name: elbow\n    torque_limit_nm",
-                                        "  - torque_limit_nm");
+  const std::string yaml =
+      replace_once(default_text(), "  - name: elbow\n    torque_limit_nm", "  - torque_limit_nm");
   const auto errors = errors_of(yaml);
   expect_error(errors, "axes[1].name", locate(yaml, "torque_limit_nm", 1),
                "missing required key 'name'");
@@ -123,8 +126,8 @@ TEST(MissingKey, AxisName) {
 
 TEST(MissingKey, TopLevelSection) {
   const std::string text = default_text();
-  const std::string yaml = text.substr(0, text.find("\ngroups:\n") + 1) +
-                           text.substr(text.find("\nprogram:\n") + 1);
+  const std::string yaml =
+      text.substr(0, text.find("\ngroups:\n") + 1) + text.substr(text.find("\nprogram:\n") + 1);
   const auto errors = errors_of(yaml);
   // The document's map begins at its first key.
   expect_error(errors, "groups", locate(yaml, "clock:"), "missing required key 'groups'");
@@ -139,7 +142,9 @@ TEST(MissingKey, ProgramGroupOnlyWhenEnabled) {
 }
 
 TEST(MissingKey, AnEmptyListIsNotEnough) {
-  const std::string yaml = replace_once(default_text(), "      gains:\n        - {kp: 7987.5, ki: 79875.0, kd: 266.25}\n        - {kp: 225.0, ki: 2250.0, kd: 7.5}",
+  const std::string yaml = replace_once(default_text(),
+                                        "      gains:\n        - {kp: 7987.5, ki: 79875.0, kd: "
+                                        "266.25}\n        - {kp: 225.0, ki: 2250.0, kd: 7.5}",
                                         "      gains: []");
   expect_single_error(yaml, locate(yaml, "[]"), "groups[0].pid.gains", "at least 1 item");
 }
@@ -178,10 +183,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "expected a boolean (true or false), got a string 'yes'"},
         TypeCase{"lock_memory: true", "lock_memory: 1", "lock_memory: ", "rt.lock_memory",
                  "expected a boolean (true or false), got a number '1'"},
-        TypeCase{"log:\n  level: info\n  status_interval_s: 2.0", "log: [info, 2.0]", "log: ",
-                 "log", "expected a map, got a sequence"},
+        TypeCase{"log:\n  level: info\n  status_interval_s: 2.0", "log: [info, 2.0]",
+                 "log: ", "log", "expected a map, got a sequence"},
         TypeCase{"    axes: [shoulder, elbow]\n\ngroups", "    axes: shoulder\n\ngroups",
-                 "rigid_2link\n    substeps: 10       # RK4 steps per cycle (10 kHz integration at 1 kHz)\n    axes: ",
+                 "rigid_2link\n    substeps: 10       # RK4 steps per cycle (10 kHz integration at "
+                 "1 kHz)\n    axes: ",
                  "buses[0].axes", "expected a sequence, got a string 'shoulder'"},
         TypeCase{"  level: info", "  level: [info]", "  level: ", "log.level",
                  "expected a string, got a sequence"},
@@ -220,8 +226,8 @@ TEST_P(NonFinite, IsRejectedForAnyFloat) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Loader, NonFinite,
-                         ::testing::Values(".nan", ".NaN", ".NAN", ".inf", ".Inf", "-.inf",
-                                           "+.inf", "-.INF", "nan", "inf"));
+                         ::testing::Values(".nan", ".NaN", ".NAN", ".inf", ".Inf", "-.inf", "+.inf",
+                                           "-.INF", "nan", "inf"));
 
 TEST(NonFinite, AnOverflowingNumberIsOutOfRange) {
   const std::string yaml = replace_once(default_text(), "dwell_s: 0.5", "dwell_s: 1e999");

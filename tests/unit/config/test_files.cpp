@@ -93,15 +93,15 @@ TEST(Document, KeysMustBeNames) {
 
 TEST(ManyErrors, AreAllReportedInSourceOrder) {
   std::string yaml = default_text();
-  yaml = replace_once(yaml, "clock: real", "clock: rael");                       // choice
-  yaml = replace_once(yaml, "  period_us: 1000", "  peroid_us: 1000");           // unknown
-  yaml = replace_once(yaml, "  cpu: -1", "  priority: 90\n  cpu: -1");           // duplicate
+  yaml = replace_once(yaml, "clock: real", "clock: rael");                         // choice
+  yaml = replace_once(yaml, "  period_us: 1000", "  peroid_us: 1000");             // unknown
+  yaml = replace_once(yaml, "  cpu: -1", "  priority: 90\n  cpu: -1");             // duplicate
   yaml = replace_once(yaml, "status_interval_s: 2.0", "status_interval_s: .nan");  // NaN
-  yaml = replace_once(yaml, "substeps: 10", "substeps: 0");                     // range
-  yaml = replace_once(yaml, "kd: 7.5}", "kd: zz7}");                           // type
-  yaml = replace_once(yaml, "group: arm", "group: arms");                       // cross-check
+  yaml = replace_once(yaml, "substeps: 10", "substeps: 0");                        // range
+  yaml = replace_once(yaml, "kd: 7.5}", "kd: zz7}");                               // type
+  yaml = replace_once(yaml, "group: arm", "group: arms");                          // cross-check
   yaml = replace_once(yaml, "  dwell_s: 0.5\n", "");
-  yaml += "  dwel_s: 0.5\n";                                                    // unknown, last
+  yaml += "  dwel_s: 0.5\n";  // unknown, last
 
   const auto errors = errors_of(yaml);
   const std::vector<std::pair<std::string, test::Place>> expected{

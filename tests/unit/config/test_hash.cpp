@@ -48,17 +48,19 @@ TEST(ConfigHash, IgnoresCommentsOrderSpellingAndSource) {
 
 TEST(ConfigHash, ChangesWithAnySingleValue) {
   const std::string base = config_hash(load_embedded_default());
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"kp: 7987.5", "kp: 7987.25"},
-           {"priority: 80", "priority: 81"},
-           {"enforce: false", "enforce: true"},
-           {"[0.0, 0.0]", "[0.0, 0.001]"},
-           {"level: info", "level: warn"},
-           {"- name: elbow", "- name: elbow2"}}) {
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"kp: 7987.5", "kp: 7987.25"},
+                                                        {"priority: 80", "priority: 81"},
+                                                        {"enforce: false", "enforce: true"},
+                                                        {"[0.0, 0.0]", "[0.0, 0.001]"},
+                                                        {"level: info", "level: warn"},
+                                                        {"- name: elbow", "- name: elbow2"}}) {
     std::string yaml = replace_once(default_text(), from, to);
     if (from == "- name: elbow") {
-      yaml = replace_once(yaml, "    axes: [shoulder, elbow]\n\n", "    axes: [shoulder, elbow2]\n\n");
-      yaml = replace_once(yaml, "    axes: [shoulder, elbow]\n    law", "    axes: [shoulder, elbow2]\n    law");
+      yaml =
+          replace_once(yaml, "    axes: [shoulder, elbow]\n\n", "    axes: [shoulder, elbow2]\n\n");
+      yaml = replace_once(yaml, "    axes: [shoulder, elbow]\n    law",
+                          "    axes: [shoulder, elbow2]\n    law");
     }
     EXPECT_NE(config_hash(load_string(yaml, "t.yaml")), base) << from << " -> " << to;
   }

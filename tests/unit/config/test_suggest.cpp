@@ -19,8 +19,8 @@ std::size_t reference_distance(const std::string& a, const std::string& b) {
     if (i == 0) return j;
     if (j == 0) return i;
     if (const auto it = memo.find({i, j}); it != memo.end()) return it->second;
-    std::size_t best = std::min({d(i - 1, j) + 1, d(i, j - 1) + 1,
-                                 d(i - 1, j - 1) + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+    std::size_t best = std::min(
+        {d(i - 1, j) + 1, d(i, j - 1) + 1, d(i - 1, j - 1) + (a[i - 1] == b[j - 1] ? 0U : 1U)});
     if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
       best = std::min(best, d(i - 2, j - 2) + 1);
     }

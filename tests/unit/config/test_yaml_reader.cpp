@@ -1,7 +1,6 @@
 // The generic reader on its own, used the way a new section (here a DDS-like block) would be.
 
 #include "config/yaml_reader.hpp"
-
 #include "config_test_support.hpp"
 
 namespace motion::config {
@@ -36,7 +35,8 @@ Result read(const std::string& yaml) {
   Diagnostics diag("x.yaml");
   const YAML::Node root = YAML::Load(yaml);
   MapReader top(root, "", location_of(root.Mark()), diag);
-  r.present = top.map("dds", Need::kOptional, [&r](MapReader& m) { read_transport(m, r.transport); });
+  r.present =
+      top.map("dds", Need::kOptional, [&r](MapReader& m) { read_transport(m, r.transport); });
   top.finish();
   top.finish();  // idempotent: reports nothing twice
   r.errors = diag.sorted_errors();
@@ -87,7 +87,8 @@ TEST(MapReader, EveryProblemOfTheSectionAtOnce) {
   expect(2, "dds.peers[1]", locate(yaml, "[b]"), "expected a string, got a sequence");
   expect(3, "dds.secure", locate(yaml, "maybe"),
          "expected a boolean (true or false), got a string 'maybe'");
-  expect(4, "dds.domain", locate(yaml, "domain: 1"), "duplicate key; first defined at line 2, column 3");
+  expect(4, "dds.domain", locate(yaml, "domain: 1"),
+         "duplicate key; first defined at line 2, column 3");
   // A value that failed leaves the default in place.
   EXPECT_EQ(r.transport.domain, 0);
 }
