@@ -53,12 +53,20 @@ bool is_non_finite_text(std::string_view s) {
          lower == "infinity";
 }
 
+/// from_chars takes no '+', YAML does: drop one, but only in front of a digit or a point, so
+/// "+-5" and "+" stay what they are, not numbers.
+bool strip_plus(std::string_view& s) {
+  if (s.empty()) return false;
+  if (s.front() != '+') return true;
+  s.remove_prefix(1);
+  return !s.empty() && (std::isdigit(static_cast<unsigned char>(s.front())) || s.front() == '.');
+}
+
 enum class NumberParse { kOk, kNotANumber, kNonFinite, kOutOfRange };
 
 NumberParse parse_double(std::string_view s, double& out) {
   if (is_non_finite_text(s)) return NumberParse::kNonFinite;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return NumberParse::kNotANumber;
+  if (!strip_plus(s)) return NumberParse::kNotANumber;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
   if (ec != std::errc{} || end != s.data() + s.size()) return NumberParse::kNotANumber;
@@ -67,8 +75,7 @@ NumberParse parse_double(std::string_view s, double& out) {
 }
 
 NumberParse parse_integer(std::string_view s, std::int64_t& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return NumberParse::kNotANumber;
+  if (!strip_plus(s)) return NumberParse::kNotANumber;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
   if (ec != std::errc{} || end != s.data() + s.size()) return NumberParse::kNotANumber;

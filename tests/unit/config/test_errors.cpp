@@ -194,6 +194,14 @@ INSTANTIATE_TEST_SUITE_P(
         TypeCase{"- [1.0, -1.2]", "- [1.0, {x: 1}]", "- [1.0, ", "program.waypoints[1][1]",
                  "expected a number, got a map"}));
 
+TEST(WrongType, ASignIsNotANumber) {
+  for (const std::string bad : {"+-1.0", "+", "1.0.0", "0x10", "1,5"}) {
+    const std::string yaml = replace_once(default_text(), "dwell_s: 0.5", "dwell_s: " + bad);
+    expect_single_error(yaml, locate_after(yaml, "dwell_s: "), "program.dwell_s",
+                        "expected a number, got a string '" + bad + "'");
+  }
+}
+
 TEST(WrongType, ANullValueIsReportedAtItsKey) {
   // yaml-cpp marks a null at the next token, which may be lines away; the key is the place.
   const std::string yaml = replace_once(default_text(), "  dwell_s: 0.5", "  dwell_s:");
