@@ -1,6 +1,7 @@
 motion_test(config_test LABELS unit
   SOURCES test_default.cpp test_errors.cpp test_ranges.cpp test_cross_checks.cpp
           test_files.cpp test_hash.cpp test_suggest.cpp test_yaml_reader.cpp test_corpus.cpp
+          test_examples.cpp
   LIBS motion_config)
 target_compile_definitions(config_test PRIVATE
   MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config"
