@@ -136,7 +136,9 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
       }
     }
     const std::string gains = base + ".pid.gains";
-    if (group.law == "pid" && axes_ok && !d.failed(base + ".pid") &&
+    // Every item of a readable gains list is kept, even one with a bad value, so the count is
+    // right; an empty list was missing or malformed and is reported already.
+    if (group.law == "pid" && axes_ok && !group.pid.gains.empty() &&
         group.pid.gains.size() != group.axes.size()) {
       d.error(d.where(gains), gains,
               "has " + std::to_string(group.pid.gains.size()) +

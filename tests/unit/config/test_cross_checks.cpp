@@ -116,6 +116,16 @@ TEST(CrossCheck, OneGainSetPerGroupAxis) {
                       "has 1 gain set but the group has 2 axes");
 }
 
+TEST(CrossCheck, GainCountIsCheckedDespiteABadGain) {
+  std::string yaml =
+      replace_once(default_text(), "        - {kp: 225.0, ki: 2250.0, kd: 7.5}\n", "");
+  yaml = replace_once(yaml, "kd: 266.25}", "kd: -1}");
+  const auto errors = errors_of(yaml);
+  ASSERT_EQ(errors.size(), 2U) << test::dump(errors);
+  expect_error(errors, "groups[0].pid.gains[0].kd", locate(yaml, "-1}"), "must be >= 0");
+  expect_error(errors, "groups[0].pid.gains", locate(yaml, "- {kp: 7987.5"), "has 1 gain set");
+}
+
 TEST(CrossCheck, VelocityFilterBelowNyquist) {
   const std::string yaml =
       replace_once(default_text(), "velocity_filter_hz: 150.0", "velocity_filter_hz: 500");
