@@ -116,10 +116,12 @@ void check_buses(const Config& c, const NameTable& axes, Diagnostics& d) {
       const std::string path = index_path(base, k);
       const std::string& name = bus.axes[k];
       if (!axes.find(name)) {
-        d.error(d.where(path), path, "unknown axis '" + name + "'" + did_you_mean(name, axes.names()));
+        d.error(d.where(path), path,
+                "unknown axis '" + name + "'" + did_you_mean(name, axes.names()));
         continue;
       }
-      const auto [it, fresh] = claimed.try_emplace(name, Claim{"bus '" + bus.name + "'", d.where(path)});
+      const auto [it, fresh] =
+          claimed.try_emplace(name, Claim{"bus '" + bus.name + "'", d.where(path)});
       if (!fresh) {
         d.error(d.where(path), path,
                 "axis '" + name + "' is already on " + it->second.owner + " (" +
@@ -170,14 +172,15 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
         }
       }
     }
-    // The active law's gain list has one entry per axis, in group order.
+    // The active law's gain list has one entry per axis, in group order. Every item of a
+    // readable list is kept, even one with a bad value, so the count is right; an empty list was
+    // missing or malformed and is reported already.
     const std::size_t gain_count = group.law == "pid"          ? group.pid.gains.size()
                                    : group.law == "ctc"        ? group.ctc.gains.size()
                                    : group.law == "robust_ctc" ? group.robust_ctc.gains.size()
                                                                : group.adaptive_ctc.gains.size();
-    const std::string law_key = base + "." + group.law;
-    const std::string gains = law_key + ".gains";
-    if (axes_ok && !d.failed(law_key) && !d.failed(base + ".law") && gain_count != group.axes.size()) {
+    const std::string gains = base + "." + group.law + ".gains";
+    if (axes_ok && !d.failed(base + ".law") && gain_count != 0 && gain_count != group.axes.size()) {
       d.error(d.where(gains), gains,
               "has " + std::to_string(gain_count) + (gain_count == 1 ? " gain set" : " gain sets") +
                   " but the group has " + std::to_string(group.axes.size()) +
@@ -186,9 +189,8 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
     const std::string filter = base + ".velocity_filter_hz";
     if (!d.failed(filter) && !d.failed("rt.period_us") && group.velocity_filter_hz >= nyquist_hz) {
       d.error(d.where(filter), filter,
-              "must be below the Nyquist frequency of rt.period_us (" +
-                  format_number(nyquist_hz) + " Hz), got " +
-                  format_number(group.velocity_filter_hz));
+              "must be below the Nyquist frequency of rt.period_us (" + format_number(nyquist_hz) +
+                  " Hz), got " + format_number(group.velocity_filter_hz));
     }
   }
 }

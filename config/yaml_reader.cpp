@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -46,18 +46,27 @@ bool is_bool_text(const std::string& s, bool& value) {
 bool is_non_finite_text(std::string_view s) {
   if (!s.empty() && (s.front() == '+' || s.front() == '-')) s.remove_prefix(1);
   std::string lower(s);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  });
   return lower == ".nan" || lower == ".inf" || lower == "nan" || lower == "inf" ||
          lower == "infinity";
+}
+
+/// from_chars takes no '+', YAML does: drop one, but only in front of a digit or a point, so
+/// "+-5" and "+" stay what they are, not numbers.
+bool strip_plus(std::string_view& s) {
+  if (s.empty()) return false;
+  if (s.front() != '+') return true;
+  s.remove_prefix(1);
+  return !s.empty() && (std::isdigit(static_cast<unsigned char>(s.front())) || s.front() == '.');
 }
 
 enum class NumberParse { kOk, kNotANumber, kNonFinite, kOutOfRange };
 
 NumberParse parse_double(std::string_view s, double& out) {
   if (is_non_finite_text(s)) return NumberParse::kNonFinite;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return NumberParse::kNotANumber;
+  if (!strip_plus(s)) return NumberParse::kNotANumber;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
   if (ec != std::errc{} || end != s.data() + s.size()) return NumberParse::kNotANumber;
@@ -66,8 +75,7 @@ NumberParse parse_double(std::string_view s, double& out) {
 }
 
 NumberParse parse_integer(std::string_view s, std::int64_t& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return NumberParse::kNotANumber;
+  if (!strip_plus(s)) return NumberParse::kNotANumber;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
   if (ec != std::errc{} || end != s.data() + s.size()) return NumberParse::kNotANumber;
@@ -185,8 +193,8 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path, 
   return false;
 }
 
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::int64_t& out, Diagnostics& diag) {
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::int64_t& out,
+               Diagnostics& diag) {
   if (numeric_candidate(node)) {
     switch (parse_integer(node.Scalar(), out)) {
       case NumberParse::kOk:
@@ -243,8 +251,8 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path, 
   return false;
 }
 
-bool read_node(const YAML::Node& node, Location where, const std::string& path,
-               std::string& out, Diagnostics& diag) {
+bool read_node(const YAML::Node& node, Location where, const std::string& path, std::string& out,
+               Diagnostics& diag) {
   if (node.IsScalar()) {
     out = node.Scalar();
     return true;
@@ -253,8 +261,7 @@ bool read_node(const YAML::Node& node, Location where, const std::string& path,
   return false;
 }
 
-MapReader::MapReader(const YAML::Node& node, std::string path, Location where,
-                     Diagnostics& diag)
+MapReader::MapReader(const YAML::Node& node, std::string path, Location where, Diagnostics& diag)
     : path_(std::move(path)), where_(where), diag_(diag) {
   diag_.remember(path_, where_);
   if (node.IsDefined() && node.IsNull()) {

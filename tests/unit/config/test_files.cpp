@@ -78,7 +78,12 @@ TEST(Document, TopLevelMustBeAMap) {
 
 TEST(Document, OnlyOneDocument) {
   const std::string yaml = default_text() + "---\nclock: sim\n";
-  expect_single_error(yaml, locate_after(yaml, "---\n"), "", "only one YAML document");
+  expect_single_error(yaml, locate(yaml, "---"), "", "only one YAML document");
+}
+
+TEST(Document, AStrayCommaIsASyntaxErrorNotAHang) {
+  // yaml-cpp's LoadAll never returns on this input; the loader must stop and point at it.
+  expect_single_error(" ,", {1, 2}, "", "YAML syntax error: unexpected ','");
 }
 
 TEST(Document, KeysMustBeNames) {
@@ -88,15 +93,15 @@ TEST(Document, KeysMustBeNames) {
 
 TEST(ManyErrors, AreAllReportedInSourceOrder) {
   std::string yaml = default_text();
-  yaml = replace_once(yaml, "clock: real", "clock: rael");                       // choice
-  yaml = replace_once(yaml, "  period_us: 1000", "  peroid_us: 1000");           // unknown
-  yaml = replace_once(yaml, "  cpu: -1", "  priority: 90\n  cpu: -1");           // duplicate
+  yaml = replace_once(yaml, "clock: real", "clock: rael");                         // choice
+  yaml = replace_once(yaml, "  period_us: 1000", "  peroid_us: 1000");             // unknown
+  yaml = replace_once(yaml, "  cpu: -1", "  priority: 90\n  cpu: -1");             // duplicate
   yaml = replace_once(yaml, "status_interval_s: 2.0", "status_interval_s: .nan");  // NaN
-  yaml = replace_once(yaml, "substeps: 10", "substeps: 0");                     // range
-  yaml = replace_once(yaml, "kd: 7.5}", "kd: zz7}");                           // type
-  yaml = replace_once(yaml, "group: arm", "group: arms");                       // cross-check
+  yaml = replace_once(yaml, "substeps: 10", "substeps: 0");                        // range
+  yaml = replace_once(yaml, "kd: 7.5}", "kd: zz7}");                               // type
+  yaml = replace_once(yaml, "group: arm", "group: arms");                          // cross-check
   yaml = replace_once(yaml, "  dwell_s: 0.5\n", "");
-  yaml += "  dwel_s: 0.5\n";                                                    // unknown, last
+  yaml += "  dwel_s: 0.5\n";  // unknown, last
 
   const auto errors = errors_of(yaml);
   const std::vector<std::pair<std::string, test::Place>> expected{
