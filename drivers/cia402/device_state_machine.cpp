@@ -68,7 +68,10 @@ void DeviceStateMachine::quick_stop_done() noexcept {
 }
 
 std::uint16_t DeviceStateMachine::statusword(std::uint16_t extra) const noexcept {
-  std::uint16_t sw = encode_state(state_) | statusword::kRemote | extra;
+  // The state bits (0–3, 5, 6) come from the state alone: a caller's extra bits cannot forge one.
+  constexpr std::uint16_t kStateBits = 0x006F;
+  std::uint16_t sw = static_cast<std::uint16_t>(encode_state(state_) | statusword::kRemote |
+                                                (extra & ~kStateBits));
   if (power_stage_on() || state_ == DriveState::kSwitchedOn) sw |= statusword::kVoltageEnabled;
   return sw;
 }
