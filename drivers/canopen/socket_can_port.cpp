@@ -1,0 +1,122 @@
+#include "drivers/canopen/socket_can_port.hpp"
+
+#include <linux/can.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <stdexcept>
+
+#include "rt/clock.hpp"
+
+namespace motion::drivers::canopen {
+namespace {
+
+[[noreturn]] void fail(const std::string& interface, const char* what) {
+  throw std::runtime_error("SocketCAN " + interface + ": " + what + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+SocketCanPort::SocketCanPort(const std::string& interface) : SocketCanPort(interface, Options{}) {}
+
+SocketCanPort::SocketCanPort(const std::string& interface, const Options& options) : interface_(interface) {
+  if (interface.empty() || interface.size() >= IFNAMSIZ) {
+    throw std::runtime_error("SocketCAN: invalid interface name '" + interface + "'");
+  }
+  fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  if (fd_ < 0) fail(interface, "socket(PF_CAN) failed (no CAN support in this kernel?)");
+  try {
+    ifreq ifr{};
+    std::strncpy(ifr.ifr_name, interface.c_str(), IFNAMSIZ - 1);
+    if (::ioctl(fd_, SIOCGIFINDEX, &ifr) < 0) fail(interface, "no such interface");
+    const int on = 1;
+    if (::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof(on)) < 0) fail(interface, "SO_TIMESTAMPNS");
+    if (options.error_frames) {
+      const can_err_mask_t mask = CAN_ERR_MASK;
+      if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &mask, sizeof(mask)) < 0) {
+        fail(interface, "CAN_RAW_ERR_FILTER");
+      }
+    }
+    if (options.receive_own) {
+      if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof(on)) < 0) {
+        fail(interface, "CAN_RAW_RECV_OWN_MSGS");
+      }
+    }
+    sockaddr_can addr{};
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = ifr.ifr_ifindex;
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) < 0) fail(interface, "bind");
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
+}
+
+SocketCanPort::~SocketCanPort() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool SocketCanPort::send(const CanFrame& frame) noexcept {
+  can_frame f{};
+  f.can_id = frame.id & (frame.is_error() ? CAN_ERR_MASK : CAN_SFF_MASK);
+  if ((frame.flags & CanFrame::kRtr) != 0) f.can_id |= CAN_RTR_FLAG;
+  if (frame.is_error()) f.can_id |= CAN_ERR_FLAG;
+  f.len = frame.len > 8 ? 8 : frame.len;
+  std::memcpy(f.data, frame.data.data(), 8);
+  const ssize_t n = ::send(fd_, &f, sizeof(f), MSG_DONTWAIT);
+  return n == static_cast<ssize_t>(sizeof(f));
+}
+
+bool SocketCanPort::receive(CanFrame& frame) noexcept {
+  can_frame f{};
+  iovec iov{&f, sizeof(f)};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec)) * 2];
+  msghdr msg{};
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof(control);
+  const ssize_t n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
+  if (n != static_cast<ssize_t>(sizeof(f))) return false;
+  frame = CanFrame{};
+  frame.flags = 0;
+  if ((f.can_id & CAN_ERR_FLAG) != 0) {
+    frame.flags |= CanFrame::kError;
+    frame.id = f.can_id & CAN_ERR_MASK;
+  } else {
+    frame.id = f.can_id & ((f.can_id & CAN_EFF_FLAG) != 0 ? CAN_EFF_MASK : CAN_SFF_MASK);
+    if ((f.can_id & CAN_RTR_FLAG) != 0) frame.flags |= CanFrame::kRtr;
+  }
+  if ((msg.msg_flags & MSG_CONFIRM) != 0) frame.flags |= CanFrame::kEcho;
+  frame.len = f.len > 8 ? 8 : f.len;
+  std::memcpy(frame.data.data(), f.data, 8);
+  frame.rx_ns = 0;
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMPNS) {
+      timespec ts{};
+      std::memcpy(&ts, CMSG_DATA(c), sizeof(ts));
+      const rt::Nanos real = static_cast<rt::Nanos>(ts.tv_sec) * rt::kNanosPerSecond + ts.tv_nsec;
+      // The stamp is on CLOCK_REALTIME; the offset to CLOCK_MONOTONIC is read now, a few µs
+      // after the stamp was taken, so a REALTIME step can only shift frames in flight.
+      frame.rx_ns = real - (rt::realtime_now() - rt::monotonic_now());
+    }
+  }
+  if (frame.rx_ns == 0) frame.rx_ns = rt::monotonic_now();
+  return true;
+}
+
+bool SocketCanPort::wait_readable(rt::Nanos timeout_ns) noexcept {
+  pollfd p{fd_, POLLIN, 0};
+  const int ms = timeout_ns <= 0 ? 0 : static_cast<int>((timeout_ns + rt::kNanosPerMilli - 1) / rt::kNanosPerMilli);
+  return ::poll(&p, 1, ms) > 0;
+}
+
+}  // namespace motion::drivers::canopen
