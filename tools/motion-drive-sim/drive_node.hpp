@@ -1,0 +1,130 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "drivers/canopen/can_port.hpp"
+#include "drivers/canopen/heartbeat.hpp"
+#include "drivers/canopen/nmt.hpp"
+#include "drivers/canopen/pdo_mapping.hpp"
+#include "drivers/canopen/sdo_server.hpp"
+#include "drivers/cia402/device_state_machine.hpp"
+
+namespace motion::drivesim {
+
+/// The simulated motor + load, and the drive's own control loops.
+struct PlantParams {
+  double inertia_kgm2 = 0.01;        ///< motor + load, at the shaft
+  double viscous_nms = 0.002;        ///< N m s / rad
+  double coulomb_nm = 0.05;          ///< N m, smoothed by tanh(v / 0.01)
+  double position_kp = 360.0;        ///< CSP: N m / rad (ωn ≈ 190 rad/s with 0.01 kg m²)
+  double position_kd = 3.8;          ///< CSP: N m s / rad
+  double velocity_kp = 3.1;          ///< CSV: N m s / rad
+  double velocity_ki = 60.0;         ///< CSV: N m / rad
+  double torque_limit_permille = 3000.0;
+  double counts_per_rev = 131072.0;
+};
+
+/// Flags and timed faults of the command line (applied to every node of the process).
+struct FaultFlags {
+  double drift_ppm = 0.0;
+  double offset_us = 0.0;
+  bool silent = false;                 ///< never boots, never answers (FAULTS row 4)
+  std::int64_t fault_after_ms = -1;    ///< drive fault with EMCY after this long operational
+  bool fault_without_emcy = false;
+  std::int64_t heartbeat_stop_after_ms = -1;
+  std::int64_t suppress_tpdo_after_ms = -1;
+  std::uint32_t suppress_cycles = 0;
+  int pdo_length_delta = 0;            ///< every TPDO ± bytes (short/long frames)
+  std::uint32_t sdo_delay_ms = 0;
+  bool late_target_reached = false;
+  std::int64_t bus_error_after_ms = -1;
+  bool bus_off = false;                ///< with bus_error_after_ms: bus-off instead of error passive
+};
+
+/// One CiA 402 drive node: object dictionary, SDO server, NMT slave, heartbeat producer and
+/// consumer, SYNC-driven PDOs, EMCY, fault injection (2000h–2007h), a plant with friction.
+class DriveNode final : public drivers::canopen::ObjectAccess {
+ public:
+  DriveNode(std::uint8_t node_id, const PlantParams& plant, const FaultFlags& flags, std::uint32_t seed);
+
+  /// Power-up: boot-up message, pre-operational.
+  void power_up(rt::Nanos now, drivers::canopen::CanPort& port);
+  void on_frame(const drivers::canopen::CanFrame& f, rt::Nanos now, drivers::canopen::CanPort& port);
+  /// Internal time base: plant, heartbeat, consumer, delayed answers, timed faults.
+  void tick(rt::Nanos now, drivers::canopen::CanPort& port);
+
+  std::uint32_t read(std::uint16_t index, std::uint8_t sub, std::vector<std::uint8_t>& out) override;
+  std::uint32_t write(std::uint16_t index, std::uint8_t sub, const std::vector<std::uint8_t>& in) override;
+
+  std::uint8_t node_id() const noexcept { return node_; }
+
+ private:
+  struct Entry {
+    std::uint8_t bytes = 4;
+    std::int64_t value = 0;
+    bool writable = true;
+    std::string text;  ///< VISIBLE_STRING objects
+  };
+  static std::uint32_t key(std::uint16_t i, std::uint8_t s) { return (std::uint32_t{i} << 8) | s; }
+  void define(std::uint16_t i, std::uint8_t s, std::uint8_t bytes, std::int64_t v, bool writable = true);
+  std::int64_t get(std::uint16_t i, std::uint8_t s) const;
+  void set(std::uint16_t i, std::uint8_t s, std::int64_t v);
+  void reset_communication();
+  std::uint32_t check_mapping(std::uint16_t map_index, std::int64_t count) const;
+  void rebuild_pdos();
+  void on_sync(rt::Nanos now, drivers::canopen::CanPort& port);
+  void advance_to(rt::Nanos now);
+  void raise_fault(std::uint16_t code, bool emcy, drivers::canopen::CanPort& port);
+  void connection_lost(drivers::canopen::CanPort& port);
+  void send(drivers::canopen::CanPort& port, const drivers::canopen::CanFrame& f);
+  std::uint32_t local_time_us(rt::Nanos now) const;
+  double rad_per_count() const;
+
+  std::uint8_t node_;
+  PlantParams plant_;
+  FaultFlags flags_;
+  std::mt19937 rng_;
+  std::map<std::uint32_t, Entry> od_;
+  drivers::canopen::SdoServer sdo_;
+  drivers::canopen::NmtState nmt_ = drivers::canopen::NmtState::kBootUp;
+  drivers::cia402::DeviceStateMachine dsm_;
+  drivers::canopen::HeartbeatProducer heartbeat_;
+  drivers::canopen::HeartbeatConsumer master_;
+  std::vector<drivers::canopen::PdoMap> rpdo_, tpdo_;
+  std::vector<std::uint32_t> rpdo_cob_, tpdo_cob_;
+  drivers::canopen::RawOutputs rx_{};       ///< latest RPDO contents, applied at SYNC
+  bool rx_pending_ = false;
+  std::int8_t mode_display_ = 0;
+  // plant state (shaft side, SI)
+  double q_ = 0.0, v_ = 0.0, tau_ = 0.0, integ_ = 0.0;
+  double target_q_ = 0.0, prev_target_q_ = 0.0, target_v_ = 0.0, target_tau_ = 0.0;
+  double qs_v_ref_ = 0.0;
+  rt::Nanos plant_t_ = 0;
+  rt::Nanos operational_since_ = -1;
+  rt::Nanos booted_at_ = 0;
+  std::uint32_t suppress_left_ = 0;
+  std::uint32_t sync_count_ = 0;
+  std::uint32_t target_reached_delay_ = 0;
+  bool heartbeat_stopped_ = false;
+  bool timed_fault_done_ = false, timed_hb_done_ = false, timed_suppress_done_ = false, timed_bus_done_ = false;
+  bool consumer_tripped_ = false;
+  struct Delayed {
+    rt::Nanos due;
+    drivers::canopen::CanFrame frame;
+  };
+  std::deque<Delayed> delayed_;
+  rt::Nanos last_now_ = 0;
+  std::uint16_t error_code_ = 0;
+  int pending_fault_ = 0;        ///< 2000h: 1 with EMCY, 2 without
+  int pending_bus_error_ = 0;    ///< 2006h: 1 error passive, 2 bus-off
+  int pending_garbage_ = 0;      ///< 2007h: random frames to send
+  std::uint8_t prev_state_ = 0;
+  std::uint8_t error_register_ = 0;
+};
+
+}  // namespace motion::drivesim
