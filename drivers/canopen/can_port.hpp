@@ -15,6 +15,11 @@ class CanPort {
   virtual bool receive(CanFrame& frame) noexcept = 0;
   /// Waits up to `timeout_ns` for a frame to become readable. Non-RT (set-up and tools only).
   virtual bool wait_readable(rt::Nanos timeout_ns) noexcept = 0;
+  /// From here until flush(), send() may only queue frames, to hand them over in one go (one
+  /// system call for a cycle's frames where the transport allows it). RT-safe.
+  virtual void begin_batch() noexcept {}
+  /// Hands over the frames queued since begin_batch(); false if any could not be sent. RT-safe.
+  virtual bool flush() noexcept { return true; }
 };
 
 }  // namespace motion::drivers::canopen

@@ -333,7 +333,7 @@ void CanOpenBus::handle(const CanFrame& f, EventSink& events) noexcept {
   }
 }
 
-BusStatus CanOpenBus::receive(rt::Nanos /*t_k*/, ProcessImage& image, EventSink& events) noexcept {
+BusStatus CanOpenBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& events) noexcept {
   if (ack_requested_.exchange(false, std::memory_order_relaxed)) {
     bus_off_ = false;
     for (std::size_t i = 0; i < axis_count_; ++i) {
@@ -347,7 +347,8 @@ BusStatus CanOpenBus::receive(rt::Nanos /*t_k*/, ProcessImage& image, EventSink&
   CanFrame f;
   for (std::size_t n = 0; n < kMaxFramesPerReceive && port_->receive(f); ++n) handle(f, events);
 
-  const rt::Nanos now = rt::monotonic_now();
+  // t_k stands for "now": the loop woke for it, and a clock read costs a system call.
+  const rt::Nanos now = t_k;
   bool fault = bus_off_;
   image.axis_count = axis_count_;
   for (std::size_t i = 0; i < axis_count_; ++i) {
@@ -367,7 +368,9 @@ BusStatus CanOpenBus::receive(rt::Nanos /*t_k*/, ProcessImage& image, EventSink&
       fb.received_ns = a.last_rx;
       fb.sample_time_ns = a.timestamp_tpdo >= 0 && a.clock.samples() >= 8 ? a.clock.to_master(a.in.timestamp_us)
                                                                            : last_sync_ns_;
-    } else if (started_) {
+    } else if (started_ && a.has_data) {
+      // Counted from the first data after start: a node that never sent any is a boot or
+      // heartbeat failure, not stale feedback.
       ++a.stale_cycles;
       if (a.stale_cycles >= params_.stale_after_cycles && !a.diag.stale) {
         a.diag.stale = true;
@@ -401,8 +404,9 @@ BusStatus CanOpenBus::receive(rt::Nanos /*t_k*/, ProcessImage& image, EventSink&
   return degraded_this_cycle_ || error_passive_ ? BusStatus::kDegraded : BusStatus::kOk;
 }
 
-BusStatus CanOpenBus::transmit(rt::Nanos /*t_k*/, const ProcessImage& image, EventSink& /*events*/) noexcept {
+BusStatus CanOpenBus::transmit(rt::Nanos t_k, const ProcessImage& image, EventSink& /*events*/) noexcept {
   bool ok = true;
+  port_->begin_batch();
   for (std::size_t i = 0; i < axis_count_; ++i) {
     const Axis& a = axes_[i];
     const AxisCommand& c = image.command[i];
@@ -420,12 +424,13 @@ BusStatus CanOpenBus::transmit(rt::Nanos /*t_k*/, const ProcessImage& image, Eve
     }
   }
   // SYNC after the RPDOs: the drives apply these targets at this SYNC.
-  const rt::Nanos before = rt::monotonic_now();
   ok = port_->send(make_sync()) && ok;
-  if (!sync_echo_seen_) last_sync_ns_ = before;
-  if (master_heartbeat_.due(before)) {
+  // Without our own frames looped back, t_k is the best SYNC time we have.
+  if (!sync_echo_seen_) last_sync_ns_ = t_k;
+  if (master_heartbeat_.due(t_k)) {
     ok = port_->send(make_heartbeat(params_.master_node_id, NmtState::kOperational)) && ok;
   }
+  ok = port_->flush() && ok;
   if (bus_off_) return BusStatus::kFault;
   return ok ? BusStatus::kOk : BusStatus::kDegraded;
 }

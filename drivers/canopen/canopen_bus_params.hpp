@@ -41,7 +41,7 @@ struct CanOpenBusParams {
   rt::Nanos period_ns = rt::kNanosPerMilli;  ///< SYNC period = the RT loop's period
   std::uint8_t master_node_id = 0x7F;        ///< heartbeat id of the master (0x700 + id)
   rt::Nanos master_heartbeat_ns = 10 * rt::kNanosPerMilli;  ///< master's producer period
-  rt::Nanos drive_consumer_time_ns = 50 * rt::kNanosPerMilli;  ///< written into each 1016h
+  rt::Nanos drive_consumer_time_ns = 100 * rt::kNanosPerMilli;  ///< written into each 1016h
   rt::Nanos boot_timeout_ns = 3 * rt::kNanosPerSecond;  ///< boot-up deadline after reset comm
   rt::Nanos sdo_timeout_ns = 200 * rt::kNanosPerMilli;
   std::uint32_t stale_after_cycles = 3;   ///< cycles without all TPDOs → feedback stale

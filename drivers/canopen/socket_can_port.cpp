@@ -64,30 +64,73 @@ SocketCanPort::~SocketCanPort() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-bool SocketCanPort::send(const CanFrame& frame) noexcept {
+namespace {
+
+can_frame to_kernel(const CanFrame& frame) noexcept {
   can_frame f{};
   f.can_id = frame.id & (frame.is_error() ? CAN_ERR_MASK : CAN_SFF_MASK);
   if ((frame.flags & CanFrame::kRtr) != 0) f.can_id |= CAN_RTR_FLAG;
   if (frame.is_error()) f.can_id |= CAN_ERR_FLAG;
   f.len = frame.len > 8 ? 8 : frame.len;
   std::memcpy(f.data, frame.data.data(), 8);
+  return f;
+}
+
+}  // namespace
+
+bool SocketCanPort::send(const CanFrame& frame) noexcept {
+  if (batching_) {
+    if (tx_count_ == kBatch && !flush()) {
+      batching_ = true;
+      return false;
+    }
+    batching_ = true;
+    tx_[tx_count_++] = to_kernel(frame);
+    return true;
+  }
+  const can_frame f = to_kernel(frame);
   const ssize_t n = ::send(fd_, &f, sizeof(f), MSG_DONTWAIT);
   return n == static_cast<ssize_t>(sizeof(f));
 }
 
+bool SocketCanPort::flush() noexcept {
+  batching_ = false;
+  if (tx_count_ == 0) return true;
+  std::array<mmsghdr, kBatch> msgs{};
+  std::array<iovec, kBatch> iov{};
+  for (std::size_t i = 0; i < tx_count_; ++i) {
+    iov[i] = iovec{&tx_[i], sizeof(can_frame)};
+    msgs[i].msg_hdr.msg_iov = &iov[i];
+    msgs[i].msg_hdr.msg_iovlen = 1;
+  }
+  const int n = ::sendmmsg(fd_, msgs.data(), static_cast<unsigned>(tx_count_), MSG_DONTWAIT);
+  const bool all = n == static_cast<int>(tx_count_);
+  tx_count_ = 0;
+  return all;
+}
+
+bool SocketCanPort::refill() noexcept {
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    rx_iov_[i] = iovec{&rx_[i], sizeof(can_frame)};
+    rx_msgs_[i] = mmsghdr{};
+    rx_msgs_[i].msg_hdr.msg_iov = &rx_iov_[i];
+    rx_msgs_[i].msg_hdr.msg_iovlen = 1;
+    rx_msgs_[i].msg_hdr.msg_control = rx_control_[i].data();
+    rx_msgs_[i].msg_hdr.msg_controllen = rx_control_[i].size();
+  }
+  const int n = ::recvmmsg(fd_, rx_msgs_.data(), kBatch, MSG_DONTWAIT, nullptr);
+  rx_next_ = 0;
+  rx_count_ = n > 0 ? static_cast<std::size_t>(n) : 0;
+  return rx_count_ > 0;
+}
+
 bool SocketCanPort::receive(CanFrame& frame) noexcept {
-  can_frame f{};
-  iovec iov{&f, sizeof(f)};
-  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec)) * 2];
-  msghdr msg{};
-  msg.msg_iov = &iov;
-  msg.msg_iovlen = 1;
-  msg.msg_control = control;
-  msg.msg_controllen = sizeof(control);
-  const ssize_t n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
-  if (n != static_cast<ssize_t>(sizeof(f))) return false;
+  if (rx_next_ >= rx_count_ && !refill()) return false;
+  const std::size_t i = rx_next_++;
+  const can_frame& f = rx_[i];
+  msghdr& msg = rx_msgs_[i].msg_hdr;
+  if (rx_msgs_[i].msg_len != sizeof(can_frame)) return receive(frame);
   frame = CanFrame{};
-  frame.flags = 0;
   if ((f.can_id & CAN_ERR_FLAG) != 0) {
     frame.flags |= CanFrame::kError;
     frame.id = f.can_id & CAN_ERR_MASK;
@@ -98,15 +141,17 @@ bool SocketCanPort::receive(CanFrame& frame) noexcept {
   if ((msg.msg_flags & MSG_CONFIRM) != 0) frame.flags |= CanFrame::kEcho;
   frame.len = f.len > 8 ? 8 : f.len;
   std::memcpy(frame.data.data(), f.data, 8);
-  frame.rx_ns = 0;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMPNS) {
       timespec ts{};
       std::memcpy(&ts, CMSG_DATA(c), sizeof(ts));
       const rt::Nanos real = static_cast<rt::Nanos>(ts.tv_sec) * rt::kNanosPerSecond + ts.tv_nsec;
-      // The stamp is on CLOCK_REALTIME; the offset to CLOCK_MONOTONIC is read now, a few µs
-      // after the stamp was taken, so a REALTIME step can only shift frames in flight.
-      frame.rx_ns = real - (rt::realtime_now() - rt::monotonic_now());
+      if (offset_taken_real_ == 0 || real - offset_taken_real_ > 100 * rt::kNanosPerMilli ||
+          real < offset_taken_real_) {
+        realtime_offset_ = rt::realtime_now() - rt::monotonic_now();
+        offset_taken_real_ = real;
+      }
+      frame.rx_ns = real - realtime_offset_;
     }
   }
   if (frame.rx_ns == 0) frame.rx_ns = rt::monotonic_now();

@@ -1,5 +1,10 @@
 #pragma once
 
+#include <linux/can.h>
+#include <sys/socket.h>
+
+#include <array>
+#include <ctime>
 #include <string>
 
 #include "drivers/canopen/can_port.hpp"
@@ -27,12 +32,31 @@ class SocketCanPort final : public CanPort {
   bool send(const CanFrame& frame) noexcept override;     ///< RT-safe
   bool receive(CanFrame& frame) noexcept override;        ///< RT-safe
   bool wait_readable(rt::Nanos timeout_ns) noexcept override;
+  void begin_batch() noexcept override { batching_ = true; }
+  bool flush() noexcept override;                          ///< RT-safe: one sendmmsg
   int fd() const noexcept { return fd_; }
   const std::string& interface() const noexcept { return interface_; }
 
  private:
+  bool refill() noexcept;
+
+  // System calls are the expensive part of a cycle (inside user-mode Linux each one costs tens to
+  // hundreds of µs), so frames go out with one sendmmsg and come in with one recvmmsg per batch.
+  static constexpr std::size_t kBatch = 32;
   std::string interface_;
   int fd_ = -1;
+  bool batching_ = false;
+  std::array<can_frame, kBatch> tx_{};
+  std::size_t tx_count_ = 0;
+  std::array<can_frame, kBatch> rx_{};
+  std::array<mmsghdr, kBatch> rx_msgs_{};
+  std::array<iovec, kBatch> rx_iov_{};
+  std::array<std::array<char, 64>, kBatch> rx_control_{};
+  std::size_t rx_count_ = 0, rx_next_ = 0;
+  // CLOCK_REALTIME − CLOCK_MONOTONIC, refreshed at most every 100 ms of frame time: the kernel
+  // stamps frames on REALTIME, the cycle works on MONOTONIC.
+  rt::Nanos realtime_offset_ = 0;
+  rt::Nanos offset_taken_real_ = 0;
 };
 
 }  // namespace motion::drivers::canopen

@@ -224,7 +224,7 @@ std::uint32_t DriveNode::write(std::uint16_t index, std::uint8_t sub, const std:
 }
 
 void DriveNode::send(CanPort& port, const CanFrame& f) {
-  if (!flags_.silent) port.send(f);
+  if (!flags_.silent && !port.send(f)) ++send_failures_;
 }
 
 void DriveNode::power_up(rt::Nanos now, CanPort& port) {
@@ -278,7 +278,7 @@ void DriveNode::advance_to(rt::Nanos now) {
     if (s == DriveState::kOperationEnabled) {
       switch (mode_display_) {
         case 8: {
-          const double v_ff = (target_q_ - prev_target_q_) / 1e-3;
+          const double v_ff = (target_q_ - prev_target_q_) / sync_interval_s_;
           tau = plant_.position_kp * (target_q_ - q_) + plant_.position_kd * (v_ff - v_);
           break;
         }
@@ -314,6 +314,11 @@ void DriveNode::advance_to(rt::Nanos now) {
 void DriveNode::on_sync(rt::Nanos now, CanPort& port) {
   if (nmt_ != NmtState::kOperational) return;
   ++sync_count_;
+  // The feed-forward velocity divides by the real SYNC interval: a late SYNC is not a fast target.
+  if (last_sync_ns_ != 0 && now > last_sync_ns_) {
+    sync_interval_s_ = std::clamp(rt::to_seconds(now - last_sync_ns_), 2e-4, 0.02);
+  }
+  last_sync_ns_ = now;
   advance_to(now);
   if (rx_pending_) {
     rx_pending_ = false;

@@ -62,6 +62,8 @@ class DriveNode final : public drivers::canopen::ObjectAccess {
   std::uint32_t write(std::uint16_t index, std::uint8_t sub, const std::vector<std::uint8_t>& in) override;
 
   std::uint8_t node_id() const noexcept { return node_; }
+  std::uint64_t send_failures() const noexcept { return send_failures_; }
+  std::uint32_t syncs() const noexcept { return sync_count_; }
 
  private:
   struct Entry {
@@ -124,6 +126,9 @@ class DriveNode final : public drivers::canopen::ObjectAccess {
   int pending_bus_error_ = 0;    ///< 2006h: 1 error passive, 2 bus-off
   int pending_garbage_ = 0;      ///< 2007h: random frames to send
   std::uint8_t prev_state_ = 0;
+  std::uint64_t send_failures_ = 0;
+  rt::Nanos last_sync_ns_ = 0;
+  double sync_interval_s_ = 1e-3;
   std::uint8_t error_register_ = 0;
 };
 

@@ -55,18 +55,26 @@ int main(int argc, char** argv) {
     }
     for (auto& n : nodes) n->power_up(rt::monotonic_now(), port);
     drivers::canopen::CanFrame f;
-    rt::Nanos next_tick = rt::monotonic_now();
+    rt::Nanos now = rt::monotonic_now();
+    rt::Nanos next_tick = now;
     while (g_stop == 0) {
-      port.wait_readable(next_tick - rt::monotonic_now());
+      port.wait_readable(next_tick - now);
+      // One clock read per wake-up and one sendmmsg for everything the nodes answer: system
+      // calls are what a cycle costs inside user-mode Linux.
+      now = rt::monotonic_now();
+      port.begin_batch();
       while (port.receive(f)) {
-        const rt::Nanos now = rt::monotonic_now();
         for (auto& n : nodes) n->on_frame(f, now, port);
       }
-      const rt::Nanos now = rt::monotonic_now();
       if (now >= next_tick) {
         for (auto& n : nodes) n->tick(now, port);
         next_tick = now + rt::kNanosPerMilli;
       }
+      port.flush();
+    }
+    for (auto& n : nodes) {
+      std::fprintf(stderr, "motion-drive-sim: node %u: %u SYNCs, %llu frames could not be sent\n", n->node_id(),
+                   n->syncs(), static_cast<unsigned long long>(n->send_failures()));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "motion-drive-sim: %s\n", e.what());

@@ -1,0 +1,47 @@
+#!/bin/bash
+# Boots user-mode Linux with the host root over hostfs, runs the HIL GoogleTest binary inside it
+# on vcan0, and reads the result back from files. Fails on any test failure and on a VM that
+# does not finish within the timeout.
+#   run_hil.sh <hil_test binary> <output dir> <timeout s> [gtest filter]
+set -u
+bin=$(readlink -f "$1")
+out=$(readlink -m "$2")
+timeout_s=${3:-240}
+filter=${4:-*}
+here=$(dirname "$(readlink -f "$0")")
+uml=$(command -v linux.uml || command -v linux || true)
+if [ -z "$uml" ]; then
+  echo "run_hil: user-mode-linux (linux.uml) is not installed" >&2
+  exit 1
+fi
+rm -rf "$out"
+mkdir -p "$out"
+timeout --kill-after=5 "$timeout_s" "$uml" mem=768M root=/dev/root rootfstype=hostfs rootflags=/ rw \
+  init="$here/vm_init.sh" hil_bin="$bin" hil_out="$out" hil_filter="$filter" \
+  con=null con0=fd:0,fd:1 < /dev/null > "$out/console.log" 2>&1
+vm_rc=$?
+if [ ! -f "$out/done" ]; then
+  echo "run_hil: the VM did not finish (exit $vm_rc after at most ${timeout_s}s); see $out/console.log" >&2
+  tail -n 20 "$out/console.log" >&2
+  [ -f "$out/tests.log" ] && tail -n 40 "$out/tests.log" >&2
+  exit 1
+fi
+cat "$out/tests.log"
+# SYNC period jitter from the CSP scenario's candump, beside cyclictest in the same VM.
+dump=$(ls "$out"/Hil.CspTrackingAt1kHz/candump-*.log 2>/dev/null | head -n 1)
+{
+  if [ -n "$dump" ]; then
+    awk '$3 ~ /^080#/ { t = substr($1, 2, length($1) - 2) + 0; if (n++ > 0) { d = (t - p) * 1e6 - 1000; s += d; ss += d * d; if (d > mx) mx = d; if (d < mn) mn = d; } p = t }
+         END { if (n > 1) printf "SYNC period jitter (candump, %d periods): mean %+.1f us, std %.1f us, min %+.1f us, max %+.1f us\n", n - 1, s / (n - 1), sqrt(ss / (n - 1) - (s / (n - 1)) ^ 2), mn, mx }' \
+      mn=1e9 mx=-1e9 "$dump"
+  fi
+  grep -h "Max:" "$out/cyclictest.txt" | sed 's/^/cyclictest (same VM): /'
+  grep -h "\[ figure \]" "$out/tests.log"
+} > "$out/figures.txt"
+cat "$out/figures.txt"
+rc=$(cat "$out/exit_code" 2>/dev/null || echo 1)
+if [ "$rc" != "0" ]; then
+  echo "run_hil: HIL tests failed (exit $rc)" >&2
+  exit 1
+fi
+exit 0

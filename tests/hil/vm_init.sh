@@ -1,0 +1,25 @@
+#!/bin/sh
+# init (PID 1) of the user-mode Linux VM: CAN modules, vcan0, the HIL test binary, figures, halt.
+# The kernel passes hil_bin, hil_out and hil_filter from its command line as environment.
+export PATH=/usr/sbin:/usr/bin:/sbin:/bin
+mount -t proc proc /proc
+mount -t sysfs sys /sys
+mkdir -p /dev/shm && mount -t tmpfs tmpfs /dev/shm
+ip link set lo up
+log="$hil_out/vm.log"
+{
+  echo "kernel $(uname -r), $(nproc) CPU"
+  mods=/usr/lib/uml/modules/$(uname -r)/kernel
+  for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+    insmod "$mods/$m" || echo "insmod $m failed"
+  done
+  ip link add dev vcan0 type vcan && ip link set vcan0 up && ip -details link show vcan0
+  HIL_OUT="$hil_out" "$hil_bin" --gtest_filter="${hil_filter:-*}" --gtest_output="xml:$hil_out/results.xml" \
+    > "$hil_out/tests.log" 2>&1
+  echo $? > "$hil_out/exit_code"
+  # Scheduling latency of this VM, the yardstick for the SYNC jitter measured above.
+  cyclictest -q -m -p 80 -i 1000 -l 5000 > "$hil_out/cyclictest.txt" 2>&1
+  echo finished > "$hil_out/done"
+} > "$log" 2>&1
+sync
+halt -f
