@@ -5,3 +5,6 @@ motion_test(canopen_test LABELS unit
   SOURCES canopen_sdo_test.cpp canopen_pdo_test.cpp canopen_messages_test.cpp
           canopen_bus_load_test.cpp canopen_clock_sync_test.cpp
   LIBS motion_drivers)
+motion_test(canopen_bus_test LABELS unit
+  SOURCES canopen_bus_test.cpp
+  LIBS motion_drivers motion_alloc_trap)
