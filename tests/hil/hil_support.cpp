@@ -17,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <exception>
 #include <thread>
 
 #include "drivers/canopen/socket_can_port.hpp"
@@ -222,7 +223,15 @@ void TestMaster::run(std::uint64_t cycles, const std::function<void()>& during) 
     pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // best effort: works as root
     loop.run();
   });
-  if (during) during();
+  // The thread is joined whatever `during` does: a failed injection must fail the test, not
+  // terminate the process.
+  std::exception_ptr failure;
+  try {
+    if (during) during();
+  } catch (...) {
+    failure = std::current_exception();
+    loop.request_stop();
+  }
   th.join();
   for (std::size_t i = 0; i < bus_.axis_count(); ++i) {
     const auto& d = bus_.diagnostics(i);
@@ -239,6 +248,7 @@ void TestMaster::run(std::uint64_t cycles, const std::function<void()>& during) 
     std::printf("[ diag ] event cycle %llu %s axis %d value %g\n", static_cast<unsigned long long>(e.cycle),
                 rt::event_name(e.code), e.axis, e.value);
   }
+  if (failure) std::rethrow_exception(failure);
 }
 
 drivers::canopen::CanOpenBusParams bus_params(const std::vector<int>& nodes, drivers::OperatingMode mode,
@@ -247,8 +257,9 @@ drivers::canopen::CanOpenBusParams bus_params(const std::vector<int>& nodes, dri
   p.name = "hil";
   p.interface = "vcan0";
   p.boot_timeout_ns = 1500 * rt::kNanosPerMilli;
-  // Generous for a loaded VM, where starting the RT thread after activate() can take tens of ms.
-  p.drive_consumer_time_ns = 200 * rt::kNanosPerMilli;
+  // Generous: on a loaded host the VM's master can stall for hundreds of ms, and a drive that
+  // loses the master's heartbeat stops (as it must), which would end the scenario early.
+  p.drive_consumer_time_ns = 1000 * rt::kNanosPerMilli;
   for (const int id : nodes) {
     drivers::canopen::CanOpenAxisParams a;
     a.name = "axis" + std::to_string(id);

@@ -106,12 +106,12 @@ class Hil : public ::testing::Test {
   // An SDO write from a second client on the bus: the fault injection.
   static void inject(int node, std::uint16_t index, std::uint32_t value, int bytes) {
     SocketCanPort side("vcan0");
-    drivers::canopen::SdoChannel sdo(side, 200 * rt::kNanosPerMilli);
+    drivers::canopen::SdoChannel sdo(side, rt::kNanosPerSecond);  // a loaded VM answers late
     sdo.write(static_cast<std::uint8_t>(node), index, 0, value, bytes);
   }
   static std::uint32_t read(int node, std::uint16_t index, std::uint8_t sub = 0) {
     SocketCanPort side("vcan0");
-    drivers::canopen::SdoChannel sdo(side, 200 * rt::kNanosPerMilli);
+    drivers::canopen::SdoChannel sdo(side, rt::kNanosPerSecond);  // a loaded VM answers late
     return sdo.read_u32(static_cast<std::uint8_t>(node), index, sub);
   }
   // Runs the master until `cycles`; calls `at` once the master reaches cycle `when`.
@@ -145,7 +145,7 @@ TEST_F(Hil, BootOfThreeNodes) {
     EXPECT_EQ(read(n, 0x1600, 2), 0x607A0020u);
     EXPECT_EQ(read(n, 0x1A00, 0), 1u + 1u);  // 6041h, 6064h
     EXPECT_EQ(read(n, 0x1800, 1), 0x180u + static_cast<unsigned>(n));
-    EXPECT_EQ(read(n, 0x1016, 1), (0x7Fu << 16) | 200u);
+    EXPECT_EQ(read(n, 0x1016, 1), (0x7Fu << 16) | 1000u);
     EXPECT_EQ(read(n, 0x1017), 20u);
     EXPECT_EQ(read(n, 0x6007), 3u);
     EXPECT_EQ(read(n, 0x6060) & 0xFF, 8u);
@@ -212,8 +212,11 @@ TEST_F(Hil, CspTrackingAt1kHz) {
   const double err = max_tracking_error(m, 2, on + 5);
   std::printf("[ figure ] CSP max following error beyond one target step %.5f rad\n", err);
   EXPECT_LT(err, 0.01);
-  EXPECT_GT(std::abs(m.records()[static_cast<std::size_t>(on) + 500].q[0] - m.records()[static_cast<std::size_t>(on)].q[0]), 0.1)
-      << "the axis must really move";
+  double excursion = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
+    excursion = std::max(excursion, std::abs(m.records()[k].q[0] - m.records()[static_cast<std::size_t>(on)].q[0]));
+  }
+  EXPECT_GT(excursion, 0.5) << "the axis must really move (the reference swings 1 rad)";
 }
 
 TEST_F(Hil, CstComputedTorqueTracking) {
@@ -232,7 +235,11 @@ TEST_F(Hil, CstComputedTorqueTracking) {
   const double err = max_tracking_error(m, 2, on + 50);
   std::printf("[ figure ] CST computed-torque max tracking error beyond one target step %.5f rad\n", err);
   EXPECT_LT(err, 0.05);
-  EXPECT_GT(std::abs(m.records()[static_cast<std::size_t>(on) + 500].q[1] - m.records()[static_cast<std::size_t>(on)].q[1]), 0.3);
+  double excursion = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
+    excursion = std::max(excursion, std::abs(m.records()[k].q[1] - m.records()[static_cast<std::size_t>(on)].q[1]));
+  }
+  EXPECT_GT(excursion, 0.5) << "the axis must really move (the reference swings 1 rad)";
 }
 
 TEST_F(Hil, QuickStopAndDisable) {
@@ -271,6 +278,12 @@ void check_drive_fault(TestMaster& m, const std::vector<DumpFrame>& d, bool with
   ASSERT_NE(f, nullptr);
   const long arrived = m.first_cycle([](const CycleRecord& r) { return (r.sw[1] & 0x4F) == 0x08 || (r.sw[1] & 0x4F) == 0x0F; });
   EXPECT_EQ(static_cast<long>(f->cycle), arrived) << "axis FAULT in the cycle it arrives";
+  // An EMCY 8130h means a drive lost the master's heartbeat: the VM stalled the master longer
+  // than the consumer time, and the scenario's premise is gone.
+  for (std::size_t i = 0; i < m.events.size(); ++i) {
+    ASSERT_FALSE(m.events.at(i).code == rt::EventCode::kEmergency && m.events.at(i).value == 0x8130)
+        << "a drive lost the master's heartbeat at cycle " << m.events.at(i).cycle << " (VM overloaded)";
+  }
   const auto* e = m.events.first(rt::EventCode::kEmergency, 1);
   // The fault arrives with the EMCY or with the statusword, whichever comes first.
   const long fault_cycle = e != nullptr ? std::min(static_cast<long>(e->cycle), static_cast<long>(f->cycle))
@@ -530,8 +543,8 @@ TEST_F(Hil, Row8MasterKilledDrivesStopOnTheirOwn) {
   ::kill(child, SIGKILL);
   int st = 0;
   ::waitpid(child, &st, 0);
-  // 1016h consumer 200 ms, then 6007h = quick stop: ramp from 3 rad/s at 125 rad/s², then disabled.
-  std::this_thread::sleep_for(700ms);
+  // 1016h consumer 1000 ms, then 6007h = quick stop: ramp from 3 rad/s at 125 rad/s², then disabled.
+  std::this_thread::sleep_for(1600ms);
   for (const int n : {1, 2}) {
     EXPECT_EQ(read(n, 0x6041) & 0x4F, 0x40u) << "node " << n << " Switch On Disabled by itself";
     EXPECT_EQ(read(n, 0x606C), 0u) << "node " << n << " stopped";
@@ -548,7 +561,8 @@ TEST_F(Hil, Row8MasterKilledDrivesStopOnTheirOwn) {
     ASSERT_NE(e, nullptr) << "EMCY 8130h of node " << n;
     EXPECT_EQ(e->data[0] | (e->data[1] << 8), 0x8130);
     std::printf("[ figure ] node %u: SIGKILL → EMCY 8130h %.1f ms\n", n, (e->t_s - t_kill) * 1e3);
-    EXPECT_LT(e->t_s - t_kill, 0.35);
+    EXPECT_LT(e->t_s - t_kill, 1.3);
+    EXPECT_GT(e->t_s - t_kill, 0.9) << "not before the consumer time";
   }
 }
 

@@ -8,3 +8,6 @@ motion_test(canopen_test LABELS unit
 motion_test(canopen_bus_test LABELS unit
   SOURCES canopen_bus_test.cpp
   LIBS motion_drivers motion_alloc_trap)
+motion_test(canopen_closed_loop_test LABELS unit
+  SOURCES canopen_closed_loop_test.cpp
+  LIBS motion_drive_sim_node)
