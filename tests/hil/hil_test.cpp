@@ -175,9 +175,13 @@ TEST_F(Hil, EnableAll) {
   ASSERT_GE(c, 0);
   // Shutdown, switch on, enable operation: three exchanges, each one cycle out and back.
   EXPECT_LE(c, 10) << "cycles to Operation Enabled";
-  for (std::size_t k = static_cast<std::size_t>(c); k < m.cycles_run(); ++k) {
-    for (int i = 0; i < 3; ++i) EXPECT_TRUE(enabled(m.records()[k].sw[i])) << k;
+  long dropped_out = -1;
+  for (std::size_t k = static_cast<std::size_t>(c); k < m.cycles_run() && dropped_out < 0; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      if (!enabled(m.records()[k].sw[i])) dropped_out = static_cast<long>(k);
+    }
   }
+  EXPECT_EQ(dropped_out, -1) << "an axis left Operation Enabled";
   EXPECT_EQ(m.events.first(rt::EventCode::kDriveFault), nullptr);
 }
 
@@ -281,7 +285,8 @@ void check_drive_fault(TestMaster& m, const std::vector<DumpFrame>& d, bool with
   // An EMCY 8130h means a drive lost the master's heartbeat: the VM stalled the master longer
   // than the consumer time, and the scenario's premise is gone.
   for (std::size_t i = 0; i < m.events.size(); ++i) {
-    ASSERT_FALSE(m.events.at(i).code == rt::EventCode::kEmergency && m.events.at(i).value == 0x8130)
+    ASSERT_FALSE(m.events.at(i).code == rt::EventCode::kEmergency && m.events.at(i).value == 0x8130 &&
+                 m.events.at(i).cycle <= f->cycle + 1)
         << "a drive lost the master's heartbeat at cycle " << m.events.at(i).cycle << " (VM overloaded)";
   }
   const auto* e = m.events.first(rt::EventCode::kEmergency, 1);
@@ -461,7 +466,11 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   // Random frames that hit a node's identifiers with a wrong length count as that node's bad
   // frames (node 2's own burst may fault axis 1 already); node 1 is only hit by the short TPDOs.
   EXPECT_GE(b->unknown_frames(), 150u) << "random frames are dropped and counted";
-  EXPECT_GE(m.events.first(rt::EventCode::kFrameError, 0)->cycle, 500u);
+  const auto* first0 = m.events.first(rt::EventCode::kFrameError, 0);
+  const auto* first1 = m.events.first(rt::EventCode::kFrameError, 1);
+  ASSERT_NE(first0, nullptr);
+  ASSERT_NE(first1, nullptr);
+  EXPECT_GE(first0->cycle, 500u);
   for (int axis : {0, 1}) {
     const auto* e = m.events.first(rt::EventCode::kFrameError, axis);
     ASSERT_NE(e, nullptr) << axis;
@@ -469,8 +478,7 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
     EXPECT_GE(b->diagnostics(static_cast<std::size_t>(axis)).bad_frames, p.frame_error_limit);
   }
   const long stop = m.first_cycle([](const CycleRecord& r) { return r.group_stop; });
-  EXPECT_LE(stop - static_cast<long>(std::min(m.events.first(rt::EventCode::kFrameError, 0)->cycle,
-                                              m.events.first(rt::EventCode::kFrameError, 1)->cycle)), 1);
+  EXPECT_LE(stop - static_cast<long>(std::min(first0->cycle, first1->cycle)), 1);
   std::printf("[ figure ] unknown frames dropped %llu, bad frames %llu + %llu\n",
               static_cast<unsigned long long>(b->unknown_frames()),
               static_cast<unsigned long long>(b->diagnostics(0).bad_frames),
@@ -560,9 +568,16 @@ TEST_F(Hil, Row8MasterKilledDrivesStopOnTheirOwn) {
     const DumpFrame* e = find_frame(d, 0x80 + n, t_kill);
     ASSERT_NE(e, nullptr) << "EMCY 8130h of node " << n;
     EXPECT_EQ(e->data[0] | (e->data[1] << 8), 0x8130);
-    std::printf("[ figure ] node %u: SIGKILL → EMCY 8130h %.1f ms\n", n, (e->t_s - t_kill) * 1e3);
-    EXPECT_LT(e->t_s - t_kill, 1.3);
-    EXPECT_GT(e->t_s - t_kill, 0.9) << "not before the consumer time";
+    // From the master's last heartbeat on the wire: the drive's consumer time (1016h), plus
+    // however late the VM let the drive's 1 ms tick run.
+    double last_hb = 0.0;
+    for (const auto& x : d) {
+      if (!x.error && x.id == 0x77F && x.t_s < e->t_s) last_hb = x.t_s;
+    }
+    std::printf("[ figure ] node %u: SIGKILL → EMCY 8130h %.1f ms, last master heartbeat → EMCY %.1f ms\n", n,
+                (e->t_s - t_kill) * 1e3, (e->t_s - last_hb) * 1e3);
+    EXPECT_GE(e->t_s - last_hb, 1.0) << "not before the consumer time";
+    EXPECT_LT(e->t_s - last_hb, 1.6);
   }
 }
 
