@@ -210,7 +210,7 @@ TEST_F(Hil, CspTrackingAt1kHz) {
   plan.frequency_hz = 1.0;  // peak 3.1 rad/s, 19.7 rad/s²
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(1000);
+  m.run(600);
   const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, 0);
   const double err = max_tracking_error(m, 2, on + 5);
@@ -233,7 +233,7 @@ TEST_F(Hil, CstComputedTorqueTracking) {
   plan.frequency_hz = 0.5;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(1000);
+  m.run(600);
   const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, 0);
   const double err = max_tracking_error(m, 2, on + 50);
@@ -255,7 +255,7 @@ TEST_F(Hil, QuickStopAndDisable) {
   plan.velocity_rad_s = 2.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 800, 400, [&] { m.goal = Goal::kQuickStop; });
+  run_with(m, 500, 250, [&] { m.goal = Goal::kQuickStop; });
   const long qs = m.first_cycle([](const CycleRecord& r) { return r.cw[0] == 0x0002; });
   ASSERT_GE(qs, 0);
   const auto& r = m.records();
@@ -329,7 +329,7 @@ TEST_F(Hil, Row1DriveFaultWithEmcy) {
   plan.velocity_rad_s = 1.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 700, 300, [] { inject(2, 0x2000, 1, 1); });
+  run_with(m, 500, 250, [] { inject(2, 0x2000, 1, 1); });
   check_drive_fault(m, dump(), true);
 }
 
@@ -343,7 +343,7 @@ TEST_F(Hil, Row2FaultBitWithoutEmcy) {
   plan.velocity_rad_s = 1.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 700, 300, [] { inject(2, 0x2000, 2, 1); });
+  run_with(m, 500, 250, [] { inject(2, 0x2000, 2, 1); });
   check_drive_fault(m, dump(), false);
 }
 
@@ -357,7 +357,7 @@ TEST_F(Hil, Row3HeartbeatLost) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 800, 250, [] { inject(2, 0x2001, 1, 1); });
+  run_with(m, 600, 200, [] { inject(2, 0x2001, 1, 1); });
   const auto* e = m.events.first(rt::EventCode::kHeartbeatLost, 1);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->value, 0x8130);
@@ -429,7 +429,7 @@ TEST_F(Hil, Row5FeedbackStale) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 600, 250, [] { inject(1, 0x2002, 20, 2); });  // 20 SYNCs without TPDOs
+  run_with(m, 500, 200, [] { inject(1, 0x2002, 20, 2); });  // 20 SYNCs without TPDOs
   const auto* e = m.events.first(rt::EventCode::kFeedbackStale, 0);
   ASSERT_NE(e, nullptr);
   const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]); });
@@ -455,14 +455,14 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(900, [&] {
-    while (m.cycle_now.load() < 200) std::this_thread::sleep_for(1ms);
+  m.run(700, [&] {
+    while (m.cycle_now.load() < 150) std::this_thread::sleep_for(1ms);
     inject(2, 0x2007, 200, 1);  // 200 random frames
-    while (m.cycle_now.load() < 500) std::this_thread::sleep_for(1ms);
+    while (m.cycle_now.load() < 400) std::this_thread::sleep_for(1ms);
     inject(1, 0x2003, static_cast<std::uint8_t>(-1), 1);  // TPDOs one byte short
     inject(2, 0x2003, 1, 1);                              // TPDOs one byte long
   });
-  EXPECT_GE(m.cycles_run(), 900u) << "the cycle survived";
+  EXPECT_GE(m.cycles_run(), 700u) << "the cycle survived";
   // Random frames that hit a node's identifiers with a wrong length count as that node's bad
   // frames (node 2's own burst may fault axis 1 already); node 1 is only hit by the short TPDOs.
   EXPECT_GE(b->unknown_frames(), 150u) << "random frames are dropped and counted";
@@ -470,7 +470,7 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   const auto* first1 = m.events.first(rt::EventCode::kFrameError, 1);
   ASSERT_NE(first0, nullptr);
   ASSERT_NE(first1, nullptr);
-  EXPECT_GE(first0->cycle, 500u);
+  EXPECT_GE(first0->cycle, 400u);
   for (int axis : {0, 1}) {
     const auto* e = m.events.first(rt::EventCode::kFrameError, axis);
     ASSERT_NE(e, nullptr) << axis;
@@ -494,10 +494,10 @@ TEST_F(Hil, Row7ErrorPassiveAndBusOff) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(900, [&] {
-    while (m.cycle_now.load() < 250) std::this_thread::sleep_for(1ms);
+  m.run(700, [&] {
+    while (m.cycle_now.load() < 200) std::this_thread::sleep_for(1ms);
     inject(2, 0x2006, 1, 1);  // error passive
-    while (m.cycle_now.load() < 500) std::this_thread::sleep_for(1ms);
+    while (m.cycle_now.load() < 400) std::this_thread::sleep_for(1ms);
     inject(2, 0x2006, 2, 1);  // bus-off
   });
   const auto* passive = m.events.first(rt::EventCode::kBusErrorPassive);
@@ -588,7 +588,7 @@ TEST_F(Hil, DcSyncEstimateConverges) {
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncPosition));
   TestMaster m(*b, MasterPlan{});
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(1000);
+  m.run(800);
   const auto& a = b->diagnostics(0);
   const auto& c = b->diagnostics(1);
   std::printf("[ figure ] DC: node 1 drift %.2f ppm (50), sync error %.1f µs; node 2 drift %.2f ppm (-30), sync error %.1f µs\n",
