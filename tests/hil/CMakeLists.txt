@@ -1,13 +1,14 @@
 # vcan hardware-in-loop tests: the binary runs inside user-mode Linux (run_hil.sh), never on the
 # host (which has no CAN), so its tests are not discovered into ctest directly. One ctest test
-# boots the VM and runs them all; one ctest test per scenario reads its verdict from the XML.
+# boots the VM and runs them all; one ctest test per scenario reads its verdict from its XML;
+# hil.vm_finished fails when the VM did not finish in time.
 add_executable(hil_test hil_test.cpp hil_support.cpp)
 target_link_libraries(hil_test PRIVATE motion_drivers motion_rt GTest::gtest GTest::gtest_main Threads::Threads
   motion_warnings)
 add_dependencies(hil_test motion-drive-sim)
 
 set(hil_out ${CMAKE_BINARY_DIR}/hil)
-add_test(NAME hil.vm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh $<TARGET_FILE:hil_test> ${hil_out} 270)
+add_test(NAME hil.vm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh $<TARGET_FILE:hil_test> ${hil_out} 270 * --fixture)
 set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 300 FIXTURES_SETUP hil_vm)
 foreach(scenario
     BootOfThreeNodes EnableAll CspTrackingAt1kHz CstComputedTorqueTracking QuickStopAndDisable
@@ -15,6 +16,8 @@ foreach(scenario
     Row5FeedbackStale Row6ShortLongAndGarbageFrames Row7ErrorPassiveAndBusOff
     Row8MasterKilledDrivesStopOnTheirOwn DcSyncEstimateConverges CansendByHandGetsTheDeviceType)
   add_test(NAME hil.${scenario}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_result.sh ${hil_out}/results.xml ${scenario})
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_result.sh ${hil_out} ${scenario})
   set_tests_properties(hil.${scenario} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)
 endforeach()
+add_test(NAME hil.vm_finished COMMAND grep -qx finished ${hil_out}/vm_status)
+set_tests_properties(hil.vm_finished PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)

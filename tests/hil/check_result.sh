@@ -1,15 +1,17 @@
 #!/bin/bash
-# One HIL scenario's verdict from the GoogleTest XML the VM wrote: passes only if the test ran
-# and has no failure.   check_result.sh <results.xml> <test name>
-xml=$1
+# One HIL scenario's verdict from the GoogleTest XML the VM wrote for it: passes only if the
+# scenario ran to its end without a failure.   check_result.sh <output dir> <test name>
+out=$1
 name=$2
+xml="$out/results/Hil.$name.xml"
 if [ ! -f "$xml" ]; then
-  echo "no HIL results ($xml): the VM run failed or did not finish" >&2
+  status=$(cat "$out/vm_status" 2>/dev/null || echo "did not start")
+  echo "scenario $name has no result (VM: $status): it did not run, or the VM ran out of time" >&2
   exit 1
 fi
-awk -v name="$name" '
-  index($0, "<testcase name=\"" name "\"") { inside = 1; found = 1; if ($0 ~ /\/>[[:space:]]*$/) inside = 0; next }
-  inside && /<failure/ { failed = 1; print }
-  inside && /<\/testcase>/ { inside = 0 }
-  END { if (!found) { print "scenario " name " did not run"; exit 1 } exit failed }
-' "$xml"
+if grep -q "<failure" "$xml"; then
+  grep -A3 "<failure" "$xml" >&2
+  exit 1
+fi
+grep -q "<testcase name=\"$name\"" "$xml" || { echo "scenario $name missing from $xml" >&2; exit 1; }
+exit 0

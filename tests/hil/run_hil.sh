@@ -1,13 +1,16 @@
 #!/bin/bash
 # Boots user-mode Linux with the host root over hostfs, runs the HIL GoogleTest binary inside it
-# on vcan0, and reads the result back from files. Fails on any test failure and on a VM that
-# does not finish within the timeout.
-#   run_hil.sh <hil_test binary> <output dir> <timeout s> [gtest filter]
+# on vcan0 (one process and one XML per scenario), and reads the results back from files.
+#   run_hil.sh <hil_test binary> <output dir> <timeout s> [gtest filter] [--fixture]
+# Exit status: non-zero on any failure and on a VM that does not finish within the timeout.
+# With --fixture (the ctest set-up step) it fails only when the VM could not run at all, so that
+# each scenario's own ctest test reports its verdict and check_result.sh reports a VM timeout.
 set -u
 bin=$(readlink -f "$1")
 out=$(readlink -m "$2")
 timeout_s=${3:-240}
 filter=${4:-*}
+fixture=${5:-}
 here=$(dirname "$(readlink -f "$0")")
 uml=$(command -v linux.uml || command -v linux || true)
 if [ -z "$uml" ]; then
@@ -20,13 +23,15 @@ timeout --kill-after=5 "$timeout_s" "$uml" mem=768M root=/dev/root rootfstype=ho
   init="$here/vm_init.sh" hil_bin="$bin" hil_out="$out" hil_filter="$filter" \
   con=null con0=fd:0,fd:1 < /dev/null > "$out/console.log" 2>&1
 vm_rc=$?
+[ -f "$out/tests.log" ] && cat "$out/tests.log"
 if [ ! -f "$out/done" ]; then
   echo "run_hil: the VM did not finish (exit $vm_rc after at most ${timeout_s}s); see $out/console.log" >&2
   tail -n 20 "$out/console.log" >&2
-  [ -f "$out/tests.log" ] && tail -n 40 "$out/tests.log" >&2
+  echo "timeout" > "$out/vm_status"
+  [ "$fixture" = "--fixture" ] && [ -d "$out/results" ] && exit 0
   exit 1
 fi
-cat "$out/tests.log"
+echo "finished" > "$out/vm_status"
 # SYNC period jitter from the CSP scenario's candump, beside cyclictest in the same VM.
 dump=$(ls "$out"/Hil.CspTrackingAt1kHz/candump-*.log 2>/dev/null | head -n 1)
 {
@@ -41,7 +46,8 @@ dump=$(ls "$out"/Hil.CspTrackingAt1kHz/candump-*.log 2>/dev/null | head -n 1)
 cat "$out/figures.txt"
 rc=$(cat "$out/exit_code" 2>/dev/null || echo 1)
 if [ "$rc" != "0" ]; then
-  echo "run_hil: HIL tests failed (exit $rc)" >&2
+  echo "run_hil: HIL tests failed" >&2
+  [ "$fixture" = "--fixture" ] && exit 0
   exit 1
 fi
 exit 0

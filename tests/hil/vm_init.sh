@@ -14,9 +14,16 @@ log="$hil_out/vm.log"
     insmod "$mods/$m" || echo "insmod $m failed"
   done
   ip link add dev vcan0 type vcan && ip link set vcan0 up && ip -details link show vcan0
-  HIL_OUT="$hil_out" "$hil_bin" --gtest_filter="${hil_filter:-*}" --gtest_output="xml:$hil_out/results.xml" \
-    > "$hil_out/tests.log" 2>&1
-  echo $? > "$hil_out/exit_code"
+  # One process per scenario, each with its own XML: a VM that runs out of time loses only the
+  # scenarios it did not reach, and one that crashes takes no other scenario with it.
+  mkdir -p "$hil_out/results"
+  rc=0
+  for t in $("$hil_bin" --gtest_list_tests --gtest_filter="${hil_filter:-*}" |
+             awk '/^[^ ]/ { suite = $1 } /^  / { print suite $1 }'); do
+    HIL_OUT="$hil_out" "$hil_bin" --gtest_filter="$t" --gtest_output="xml:$hil_out/results/$t.xml" \
+      >> "$hil_out/tests.log" 2>&1 || rc=1
+  done
+  echo $rc > "$hil_out/exit_code"
   # Scheduling latency of this VM, the yardstick for the SYNC jitter measured above.
   cyclictest -q -m -p 80 -i 1000 -l 5000 > "$hil_out/cyclictest.txt" 2>&1
   echo finished > "$hil_out/done"
