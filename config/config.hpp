@@ -41,6 +41,21 @@ struct FrictionConfig {
   double viscous_nm_s = 0.0;
 };
 
+/// An axis's CiA 402 drive on a CANopen bus. The PDO mappings default to the mode's standard
+/// set: RPDO1 = controlword + the mode's target; TPDO1 = statusword + position actual,
+/// TPDO2 = velocity actual + torque actual. Objects are [index, sub-index] pairs.
+struct CanDriveConfig {
+  int node_id = 0;                    ///< 1..127; 0 = not on a CANopen bus
+  std::string mode = "cst";           ///< csp, csv, cst
+  double gear_ratio = 1.0;            ///< motor turns per joint turn
+  int rated_torque_mnm = 1000;        ///< 6076h: the drive's rated torque (mN m)
+  double heartbeat_producer_ms = 20;  ///< the drive's 1017h
+  double heartbeat_consumer_ms = 60;  ///< the master declares the drive lost after this
+  int abort_connection_option = 3;    ///< 6007h: 1 fault, 2 disable voltage, 3 quick stop
+  std::vector<std::vector<std::vector<int>>> rpdos;  ///< explicit mapping, else the default
+  std::vector<std::vector<std::vector<int>>> tpdos;
+};
+
 struct AxisConfig {
   std::string name;
   double torque_limit_nm = 100.0;           ///< also the simulated drive's rating
@@ -56,6 +71,7 @@ struct AxisConfig {
   double encoder_counts_per_rev = 131072.0;
   double initial_position_rad = 0.0;        ///< simulated plant's start
   FrictionConfig friction;                  ///< simulated plant's true friction
+  CanDriveConfig can;                       ///< the drive, when the axis is on a CANopen bus
 };
 
 struct BusConfig {
@@ -64,6 +80,11 @@ struct BusConfig {
   std::string plant = "rigid_2link";  ///< sim plant: rigid_2link, flexible_2link, chain
   std::string robot;                  ///< plant chain: URDF or YAML robot file (relative to the config)
   double joint_stiffness_nm_rad = 10000.0;  ///< plant flexible_2link: K1 = K2
+  std::string interface = "can0";     ///< backend canopen: the SocketCAN interface
+  int bitrate_bps = 1000000;          ///< backend canopen: for the bus-load check
+  double master_heartbeat_ms = 10;    ///< backend canopen: the master's heartbeat period
+  double drive_consumer_time_ms = 100;  ///< backend canopen: each drive's 1016h for the master
+  double boot_timeout_ms = 3000;      ///< backend canopen: boot-up deadline
   int substeps = 10;                  ///< RK4 steps per cycle
   std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order

@@ -79,6 +79,24 @@ std::string canonical_text(const Config& c) {
     k.put(p + "drive_rated_torque_nm", a.drive_rated_torque_nm);
     k.put(p + "encoder_counts_per_rev", a.encoder_counts_per_rev);
     k.put(p + "initial_position_rad", a.initial_position_rad);
+    k.put(p + "can.node_id", a.can.node_id);
+    k.put_string(p + "can.mode", a.can.mode);
+    k.put(p + "can.gear_ratio", a.can.gear_ratio);
+    k.put(p + "can.rated_torque_mnm", a.can.rated_torque_mnm);
+    k.put(p + "can.heartbeat_producer_ms", a.can.heartbeat_producer_ms);
+    k.put(p + "can.heartbeat_consumer_ms", a.can.heartbeat_consumer_ms);
+    k.put(p + "can.abort_connection_option", a.can.abort_connection_option);
+    for (const auto* pdos : {&a.can.rpdos, &a.can.tpdos}) {
+      const std::string key = p + (pdos == &a.can.rpdos ? "can.rpdos" : "can.tpdos");
+      k.put(key + ".size", static_cast<std::int64_t>(pdos->size()));
+      for (std::size_t j = 0; j < pdos->size(); ++j) {
+        for (std::size_t o = 0; o < (*pdos)[j].size(); ++o) {
+          for (std::size_t v = 0; v < (*pdos)[j][o].size(); ++v) {
+            k.put(at(at(at(key, j), o), v), (*pdos)[j][o][v]);
+          }
+        }
+      }
+    }
     k.put(p + "friction.coulomb_nm", a.friction.coulomb_nm);
     k.put(p + "friction.static_nm", a.friction.static_nm);
     k.put(p + "friction.stribeck_velocity_rad_s", a.friction.stribeck_velocity_rad_s);
@@ -95,6 +113,11 @@ std::string canonical_text(const Config& c) {
     k.put(p + "sync_period_us", b.sync_period_us);
     k.put_string(p + "robot", b.robot);
     k.put(p + "joint_stiffness_nm_rad", b.joint_stiffness_nm_rad);
+    k.put_string(p + "interface", b.interface);
+    k.put(p + "bitrate_bps", b.bitrate_bps);
+    k.put(p + "master_heartbeat_ms", b.master_heartbeat_ms);
+    k.put(p + "drive_consumer_time_ms", b.drive_consumer_time_ms);
+    k.put(p + "boot_timeout_ms", b.boot_timeout_ms);
     k.put_names(p + "axes", b.axes);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));

@@ -82,6 +82,18 @@ void read_friction(MapReader& m, FrictionConfig& f) {
   m.optional("viscous_nm_s", f.viscous_nm_s, non_negative());
 }
 
+void read_can_drive(MapReader& m, CanDriveConfig& c) {
+  m.required("node_id", c.node_id, in_range(1, 127));
+  m.optional("mode", c.mode, one_of(choices::kCanModes));
+  m.optional("gear_ratio", c.gear_ratio, positive());
+  m.optional("rated_torque_mnm", c.rated_torque_mnm, in_range(1, 1000000));
+  m.optional("heartbeat_producer_ms", c.heartbeat_producer_ms, positive());
+  m.optional("heartbeat_consumer_ms", c.heartbeat_consumer_ms, positive());
+  m.optional("abort_connection_option", c.abort_connection_option, in_range(0, 3));
+  m.optional("rpdos", c.rpdos);
+  m.optional("tpdos", c.tpdos);
+}
+
 void read_axis(MapReader& m, AxisConfig& a) {
   m.required("name", a.name, non_empty());
   m.required("torque_limit_nm", a.torque_limit_nm, positive());
@@ -101,6 +113,7 @@ void read_axis(MapReader& m, AxisConfig& a) {
   m.optional("encoder_counts_per_rev", a.encoder_counts_per_rev, positive());
   const bool have_initial = m.optional("initial_position_rad", a.initial_position_rad);
   m.map("friction", Need::kOptional, [&a](MapReader& f) { read_friction(f, a.friction); });
+  m.map("can", Need::kOptional, [&a](MapReader& c) { read_can_drive(c, a.can); });
 
   Diagnostics& d = m.diagnostics();
   if (have_min && have_max && !(a.position_min_rad < a.position_max_rad)) {
@@ -128,6 +141,11 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
   m.read("robot", b.plant == "chain" ? Need::kRequired : Need::kOptional, b.robot, non_empty());
   m.optional("joint_stiffness_nm_rad", b.joint_stiffness_nm_rad, positive());
+  m.optional("interface", b.interface, non_empty());
+  m.optional("bitrate_bps", b.bitrate_bps, in_range(10000, 1000000));
+  m.optional("master_heartbeat_ms", b.master_heartbeat_ms, positive());
+  m.optional("drive_consumer_time_ms", b.drive_consumer_time_ms, positive());
+  m.optional("boot_timeout_ms", b.boot_timeout_ms, positive());
   m.required("axes", b.axes, min_items<std::string>(1));
 }
 

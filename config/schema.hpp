@@ -21,7 +21,8 @@ namespace choices {
 inline const std::vector<std::string> kClocks{"real", "sim"};
 inline const std::vector<std::string> kLogLevels{"trace", "debug",    "info", "warn",
                                                  "error", "critical", "off"};
-inline const std::vector<std::string> kBackends{"sim"};
+inline const std::vector<std::string> kBackends{"sim", "canopen"};
+inline const std::vector<std::string> kCanModes{"csp", "csv", "cst"};
 inline const std::vector<std::string> kLaws{"pid", "ctc", "robust_ctc", "adaptive_ctc"};
 inline const std::vector<std::string> kAntiWindup{"none", "conditional", "back_calculation"};
 }  // namespace choices

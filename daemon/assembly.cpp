@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "daemon/canopen_factory.hpp"
 #include "daemon/law_factory.hpp"
 #include "daemon/plant_factory.hpp"
 #include "drivers/sim/sim_bus.hpp"
@@ -19,6 +20,7 @@ const config::AxisConfig& find_axis(const config::Config& c, const std::string& 
 }
 
 std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::BusConfig& b) {
+  if (b.backend == "canopen") return make_canopen_bus(c, b);
   if (b.backend != "sim") throw std::runtime_error("bus '" + b.name + "': backend '" + b.backend + "' is not available");
   if (b.axes.size() > drivers::kMaxAxes) throw std::runtime_error("bus '" + b.name + "': too many axes");
   drivers::SimBusParams p;
@@ -83,6 +85,8 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       l.following_error_rad = a.following_error_limit_rad;
       l.following_error_velocity_gain_s = a.following_error_velocity_gain_s;
       l.velocity_fault_rad_s = a.velocity_fault_rad_s;
+      if (a.can.node_id != 0 && a.can.mode == "csp") gp.modes[i] = drivers::OperatingMode::kCyclicSyncPosition;
+      if (a.can.node_id != 0 && a.can.mode == "csv") gp.modes[i] = drivers::OperatingMode::kCyclicSyncVelocity;
     }
     if (c.program.enabled && c.program.group == g.name) {
       ProgramParams& p = gp.program;

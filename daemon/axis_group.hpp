@@ -48,6 +48,13 @@ struct GroupParams {
   std::uint8_t index = 0;
   Eigen::Index dof = 0;
   std::array<AxisLimits, drivers::kMaxAxes> limits{};
+  /// CST: the law's torque goes to the drive. CSP/CSV: the drive closes its own loop on the
+  /// reference position/velocity (the law still runs, for the following-error view, unused).
+  std::array<drivers::OperatingMode, drivers::kMaxAxes> modes{
+      drivers::OperatingMode::kCyclicSyncTorque, drivers::OperatingMode::kCyclicSyncTorque,
+      drivers::OperatingMode::kCyclicSyncTorque, drivers::OperatingMode::kCyclicSyncTorque,
+      drivers::OperatingMode::kCyclicSyncTorque, drivers::OperatingMode::kCyclicSyncTorque,
+      drivers::OperatingMode::kCyclicSyncTorque, drivers::OperatingMode::kCyclicSyncTorque};
   double velocity_filter_hz = 150.0;
   rt::Nanos enable_timeout_ns = rt::kNanosPerSecond;
   std::uint32_t stale_limit_cycles = 3;      ///< feedback not fresh this many cycles → fault

@@ -9,7 +9,8 @@ add_dependencies(hil_test motion-drive-sim)
 
 set(hil_out ${CMAKE_BINARY_DIR}/hil)
 add_test(NAME hil.vm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh $<TARGET_FILE:hil_test> ${hil_out} 270 * --fixture)
-set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 300 FIXTURES_SETUP hil_vm)
+# RUN_SERIAL: the VM has one CPU's worth of time to share; nothing else runs beside it.
+set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 300 FIXTURES_SETUP hil_vm RUN_SERIAL TRUE)
 foreach(scenario
     BootOfThreeNodes EnableAll CspTrackingAt1kHz CstComputedTorqueTracking QuickStopAndDisable
     Row1DriveFaultWithEmcy Row2FaultBitWithoutEmcy Row3HeartbeatLost Row4NodeNeverBoots

@@ -1,0 +1,87 @@
+#include "daemon/canopen_factory.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "drivers/canopen/canopen_bus.hpp"
+#include "drivers/canopen/socket_can_port.hpp"
+
+namespace motion::daemon {
+namespace {
+
+using drivers::canopen::CanOpenPdoParams;
+
+drivers::OperatingMode mode_of(const std::string& m) {
+  if (m == "csp") return drivers::OperatingMode::kCyclicSyncPosition;
+  if (m == "csv") return drivers::OperatingMode::kCyclicSyncVelocity;
+  return drivers::OperatingMode::kCyclicSyncTorque;
+}
+
+rt::Nanos ms(double v) { return rt::from_seconds(v * 1e-3); }
+
+std::vector<CanOpenPdoParams> pdos_from(const std::vector<std::vector<std::vector<int>>>& list, const std::string& origin) {
+  std::vector<CanOpenPdoParams> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    CanOpenPdoParams pdo;
+    pdo.origin = origin + "[" + std::to_string(i) + "]";
+    for (const auto& object : list[i]) {
+      if (object.size() != 2) throw std::runtime_error(pdo.origin + ": each mapped object is [index, sub-index]");
+      pdo.objects.emplace_back(static_cast<std::uint16_t>(object[0]), static_cast<std::uint8_t>(object[1]));
+    }
+    out.push_back(std::move(pdo));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<drivers::Bus> make_canopen_bus(const config::Config& c, const config::BusConfig& b) {
+  drivers::canopen::CanOpenBusParams p;
+  p.name = b.name;
+  p.interface = b.interface;
+  p.bitrate_bps = static_cast<std::uint32_t>(b.bitrate_bps);
+  p.period_ns = c.rt.period_us * rt::kNanosPerMicro;
+  p.master_heartbeat_ns = ms(b.master_heartbeat_ms);
+  p.drive_consumer_time_ns = ms(b.drive_consumer_time_ms);
+  p.boot_timeout_ns = ms(b.boot_timeout_ms);
+  for (const auto& name : b.axes) {
+    const auto it = std::find_if(c.axes.begin(), c.axes.end(), [&](const auto& a) { return a.name == name; });
+    if (it == c.axes.end()) throw std::runtime_error("bus '" + b.name + "': axis '" + name + "' is not defined");
+    const config::AxisConfig& a = *it;
+    const std::string origin = c.source + ": axes '" + a.name + "'.can";
+    if (a.can.node_id == 0) throw std::runtime_error("bus '" + b.name + "': axis '" + a.name + "' has no can.node_id");
+    drivers::canopen::CanOpenAxisParams ax;
+    ax.name = a.name;
+    ax.node_id = static_cast<std::uint8_t>(a.can.node_id);
+    ax.mode = mode_of(a.can.mode);
+    ax.scaling.counts_per_rev = a.encoder_counts_per_rev;
+    ax.scaling.gear_ratio = a.can.gear_ratio;
+    ax.scaling.rated_torque_mnm = static_cast<std::uint32_t>(a.can.rated_torque_mnm);
+    ax.heartbeat_producer_ns = ms(a.can.heartbeat_producer_ms);
+    ax.heartbeat_consumer_ns = ms(a.can.heartbeat_consumer_ms);
+    ax.abort_connection_option = static_cast<std::int16_t>(a.can.abort_connection_option);
+    ax.origin = origin;
+    if (a.can.rpdos.empty()) {
+      const std::uint16_t target = ax.mode == drivers::OperatingMode::kCyclicSyncPosition   ? 0x607A
+                                   : ax.mode == drivers::OperatingMode::kCyclicSyncVelocity ? 0x60FF
+                                                                                            : 0x6071;
+      ax.rpdos.push_back({{{0x6040, 0}, {target, 0}}, origin + ".rpdos (default)"});
+    } else {
+      ax.rpdos = pdos_from(a.can.rpdos, origin + ".rpdos");
+    }
+    if (a.can.tpdos.empty()) {
+      ax.tpdos.push_back({{{0x6041, 0}, {0x6064, 0}}, origin + ".tpdos (default)"});
+      ax.tpdos.push_back({{{0x606C, 0}, {0x6077, 0}}, origin + ".tpdos (default)"});
+    } else {
+      ax.tpdos = pdos_from(a.can.tpdos, origin + ".tpdos");
+    }
+    p.axes.push_back(std::move(ax));
+  }
+  try {
+    return std::make_unique<drivers::canopen::CanOpenBus>(p, std::make_unique<drivers::canopen::SocketCanPort>(b.interface));
+  } catch (const std::exception& e) {
+    throw std::runtime_error("bus '" + b.name + "': " + e.what());
+  }
+}
+
+}  // namespace motion::daemon
