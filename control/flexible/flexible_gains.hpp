@@ -35,14 +35,27 @@ struct RigidCtcGains {
 RigidCtcGains rigid_ctc_gains(const ElasticArm& arm, double control_period_s) noexcept;
 
 /// Motor-side PD of Sgc and Egc: τ = Kp(θ* − θ) − Kd θ̇ + gravity terms. The link is not fed
-/// back, so the four poles of (j s² + Kd s + Kp + k)(b s² + k) − k² cannot be placed at will;
-/// the rule takes the (Kp, Kd) > 0 that maximise the decay rate min(−Re p) of that loop.
+/// back, so the four poles of (j s² + Kd s + Kp + k)(b s² + k) − k² cannot be placed at will,
+/// and a regulator's −Kd θ̇ makes the link lag a moving reference by about (Kd/Kp) q̇_d. The rule
+/// is the LQ/H2 one: the (Kp, Kd) > 0 that minimise the H2 norm from a reference velocity to
+/// the link error of the linearised joint sampled at the control period with a zero-order hold,
+/// the reference velocity modelled as white noise through a first-order filter at the move's
+/// bandwidth ω_r = 2π/T_move. That weighs the lag against the ringing of the elastic mode that a
+/// stiff motor loop leaves undamped, and the sampling keeps the gains within what a discrete
+/// loop can hold. Found by a refined log-grid search; the H2 norm from a discrete Lyapunov
+/// equation on the exactly discretised (Van Loan) model.
 struct MotorPdGains {
   Vec2 kp = Vec2::Zero();
   Vec2 kd = Vec2::Zero();
-  Vec2 decay_rate = Vec2::Zero();  ///< the achieved min(−Re p) (1/s), for the report
+  Vec2 h2 = Vec2::Zero();          ///< the achieved H2 norm
+  Vec2 decay_rate = Vec2::Zero();  ///< min(−Re p) of the loop at those gains (1/s), for the report
 };
-MotorPdGains motor_pd_gains(const ElasticArm& arm, double control_period_s);
+/// That H2 norm (the RMS of e = q − q_d at the samples); +∞ when the sampled loop is unstable.
+double motor_pd_h2(const JointNominal& joint, double kp, double kd, double reference_bandwidth_rad_s,
+                   double control_period_s);
+/// min(−Re p) of the same loop.
+double motor_pd_decay_rate(const JointNominal& joint, double kp, double kd);
+MotorPdGains motor_pd_gains(const ElasticArm& arm, double control_period_s, double move_duration_s);
 
 /// Spm: slow part rigid CTC v = q̈d + Kd ė + Kp e on (B + J); fast part a PD on the elastic
 /// torque towards its slow-manifold value, τ_f = Kpτ(z̄ − τ_el) − Dτ τ̇_el. The linearised loop

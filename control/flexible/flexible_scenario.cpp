@@ -1,6 +1,7 @@
 #include "control/flexible/flexible_scenario.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "control/flexible/bcd_law.hpp"
@@ -29,14 +30,14 @@ const char* law_name(LawKind law) noexcept {
 }
 
 std::unique_ptr<FlexibleController> make_law(LawKind law, const ElasticArm& arm, double period, double limit,
-                                              bool rigid_on_motor) {
+                                              double move_duration_s, bool rigid_on_motor) {
   const Vec2 lim(limit, limit);
   switch (law) {
-    case LawKind::kSgc: return std::make_unique<SgcLaw>(arm, motor_pd_gains(arm, period), lim);
+    case LawKind::kSgc: return std::make_unique<SgcLaw>(arm, motor_pd_gains(arm, period, move_duration_s), lim);
     case LawKind::kSpm: return std::make_unique<SpmLaw>(arm, spm_gains(arm, period), lim);
     case LawKind::kPba: return std::make_unique<PbaLaw>(arm, pba_gains(arm, period), lim);
     case LawKind::kBcd: return std::make_unique<BcdLaw>(arm, bcd_gains(arm, period), lim);
-    case LawKind::kEgc: return std::make_unique<EgcLaw>(arm, motor_pd_gains(arm, period), lim);
+    case LawKind::kEgc: return std::make_unique<EgcLaw>(arm, motor_pd_gains(arm, period, move_duration_s), lim);
     case LawKind::kRigidCtc: return std::make_unique<RigidCtcLaw>(arm, rigid_ctc_gains(arm, period), lim,
                                            rigid_on_motor ? RigidCtcLaw::Feedback::kMotor : RigidCtcLaw::Feedback::kLink);
   }
@@ -79,7 +80,8 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
   params.k1 = params.k2 = cfg.stiffness_nm_per_rad;
   FlexibleTwoLinkPlant plant(params, cfg.plant_substep_s);
   const ElasticArm& arm = plant.model();
-  auto law = make_law(law_kind, arm, cfg.control_period_s, cfg.torque_limit_nm, cfg.rigid_ctc_on_motor);
+  auto law = make_law(law_kind, arm, cfg.control_period_s, cfg.torque_limit_nm, cfg.duration_s,
+                      cfg.rigid_ctc_on_motor);
 
   JointVector q0 = JointVector::Zero(2), q1(2);
   q1 << cfg.goal_rad[0], cfg.goal_rad[1];
@@ -113,7 +115,7 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
     const Vec2 err = plant.link_position() - ref.q;
     if (!err.allFinite()) {
       result.diverged = true;
-      sum_sq = Vec2::Constant(INFINITY);
+      sum_sq = Vec2::Constant(std::numeric_limits<double>::infinity());
       break;
     }
     if (err.cwiseAbs().maxCoeff() > cfg.divergence_bound_rad) result.diverged = true;

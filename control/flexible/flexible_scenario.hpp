@@ -57,9 +57,10 @@ struct ScenarioResult {
   std::vector<TraceSample> trace;
 };
 
-/// The law with its gains by the rules of flexible_gains.hpp for this arm and period.
+/// The law with its gains by the rules of flexible_gains.hpp for this arm, period and move.
 std::unique_ptr<FlexibleController> make_law(LawKind law, const ElasticArm& arm, double control_period_s,
-                                              double torque_limit_nm, bool rigid_ctc_on_motor = false);
+                                              double torque_limit_nm, double move_duration_s = 5.0,
+                                              bool rigid_ctc_on_motor = false);
 
 /// Sensors a law gets in measured mode: the fewest that provide what needs() lists.
 std::uint32_t sensors_for(LawKind law) noexcept;

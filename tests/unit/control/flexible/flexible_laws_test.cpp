@@ -142,35 +142,65 @@ TEST(FlexibleGains, PbaAndSpmPlaceTheLinearisedPolesAtMinusOmega) {
   }
 }
 
-double motor_pd_decay(const JointNominal& n, double kp, double kd) {
-  Eigen::Matrix4d comp = Eigen::Matrix4d::Zero();
-  const double a4 = n.j * n.b;
-  comp(0, 0) = -n.b * kd / a4;
-  comp(0, 1) = -(n.b * (kp + n.k) + n.j * n.k) / a4;
-  comp(0, 2) = -n.k * kd / a4;
-  comp(0, 3) = -n.k * kp / a4;
-  comp(1, 0) = comp(2, 1) = comp(3, 2) = 1.0;
-  const Eigen::Vector4cd r = comp.eigenvalues();
-  double rate = 1e300;
-  for (int i = 0; i < 4; ++i) rate = std::min(rate, -r[i].real());
-  return rate;
+// Continuous-time H2 of the same loop (continuous PD, no sampling), by its own Lyapunov solve:
+// the sampled design must approach it as the period shrinks.
+double continuous_h2(const JointNominal& n, double kp, double kd, double wr) {
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+  Mat5 a = Mat5::Zero();
+  a(0, 1) = 1.0;
+  a(0, 4) = -1.0;
+  a(1, 0) = -(kp + n.k) / n.j;
+  a(1, 1) = -kd / n.j;
+  a(1, 2) = n.k / n.j;
+  a(2, 3) = 1.0;
+  a(2, 4) = -1.0;
+  a(3, 0) = n.k / n.b;
+  a(3, 2) = -n.k / n.b;
+  a(4, 4) = -wr;
+  Eigen::Matrix<double, 5, 1> bw = Eigen::Matrix<double, 5, 1>::Zero();
+  bw[4] = wr;
+  Eigen::Matrix<double, 25, 25> l = Eigen::Matrix<double, 25, 25>::Zero();
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) l.block<5, 5>(5 * r, 5 * c) = (r == c ? 1.0 : 0.0) * a + a(r, c) * Mat5::Identity();
+  const Mat5 q = bw * bw.transpose();
+  Eigen::Matrix<double, 25, 1> rhs;
+  for (int c = 0; c < 5; ++c) rhs.segment<5>(5 * c) = -q.col(c);
+  const Eigen::Matrix<double, 25, 1> p = l.partialPivLu().solve(rhs);
+  return std::sqrt(p[12]);
 }
 
-TEST(FlexibleGains, MotorPdGainsMaximiseTheDecayRate) {
+TEST(FlexibleGains, SampledH2ApproachesTheContinuousOneAsThePeriodShrinks) {
+  ElasticArmParams p;
+  p.k1 = p.k2 = 1000.0;
+  const auto n = nominal_joints(ElasticArm(p), 1e-3);
+  const double wr = 2.0 * M_PI / 5.0;
+  for (int i = 0; i < 2; ++i) {
+    const JointNominal& j = n[static_cast<std::size_t>(i)];
+    const double kp = 2.0 * j.k, kd = std::sqrt(j.k * j.j);
+    const double c = continuous_h2(j, kp, kd, wr);
+    EXPECT_NEAR(motor_pd_h2(j, kp, kd, wr, 1e-6), c, 1e-3 * c);
+    // A coarser hold adds lag, never removes it.
+    EXPECT_GT(motor_pd_h2(j, kp, kd, wr, 2e-3), motor_pd_h2(j, kp, kd, wr, 1e-6));
+  }
+}
+
+TEST(FlexibleGains, MotorPdGainsMinimiseTheSampledH2Norm) {
   for (double k : {200.0, 10000.0}) {
     ElasticArmParams p;
     p.k1 = p.k2 = k;
     const ElasticArm arm(p);
     const auto n = nominal_joints(arm, 1e-3);
-    const MotorPdGains g = motor_pd_gains(arm, 1e-3);
+    const MotorPdGains g = motor_pd_gains(arm, 1e-3, 5.0);
+    const double wr = 2.0 * M_PI / 5.0;
     for (int i = 0; i < 2; ++i) {
       const JointNominal& j = n[static_cast<std::size_t>(i)];
-      const double best = motor_pd_decay(j, g.kp[i], g.kd[i]);
-      EXPECT_GT(best, 0.0);
-      EXPECT_NEAR(best, g.decay_rate[i], 1e-9 * best);
+      const double best = motor_pd_h2(j, g.kp[i], g.kd[i], wr, 1e-3);
+      EXPECT_TRUE(std::isfinite(best));
+      EXPECT_NEAR(best, g.h2[i], 1e-9 * best);
+      EXPECT_GT(g.decay_rate[i], 0.0);
       for (double fp : {0.9, 1.0, 1.1}) {
         for (double fd : {0.9, 1.0, 1.1}) {
-          EXPECT_LE(motor_pd_decay(j, fp * g.kp[i], fd * g.kd[i]), best * (1.0 + 1e-6));
+          EXPECT_GE(motor_pd_h2(j, fp * g.kp[i], fd * g.kd[i], wr, 1e-3), best * (1.0 - 1e-9));
         }
       }
     }
