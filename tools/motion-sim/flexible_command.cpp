@@ -50,7 +50,7 @@ void write_plot(const std::filesystem::path& dir, const ScenarioResult& r, bool 
   const std::filesystem::path script = dir / (stem + ".gp");
   {
     std::ofstream gp(script);
-    gp << "set terminal pngcairo size 1000,700\n"
+    gp << "set terminal pngcairo size 1000,700 noenhanced\n"
        << "set output '" << (dir / (stem + ".png")).string() << "'\n"
        << "set multiplot layout 2,1 title '" << motion::control::law_name(r.law) << ", K = " << r.stiffness
        << " N m/rad" << (measured ? " (measured)" : "") << (r.diverged ? " - diverged" : "") << "'\n"
