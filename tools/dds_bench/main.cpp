@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,7 @@ struct Options {
   int batch = 1;
   int decimation = 1;
   int priority = 80;
+  int publisher_priority = 0;
   int cpu = -1;
   int domain = 0;
 };
@@ -85,7 +87,8 @@ void run_recorder(const Options& o, int go_fd, int result_fd) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the tail arrive
 
   RecorderResult r;
-  motion::rt::Histogram all(motion::rt::kNanosPerMicro), last(motion::rt::kNanosPerMicro);
+  // Exact percentiles from the sorted samples: batching puts latencies beyond any fixed bin range.
+  std::vector<Nanos> all, last;
   std::vector<bool> seen(window[1] - window[0] + 1, false);
   {
     std::lock_guard<std::mutex> lock(m);
@@ -94,19 +97,25 @@ void run_recorder(const Options& o, int go_fd, int result_fd) {
       if (!seen[k - window[0]]) {
         seen[k - window[0]] = true;
         ++r.received;
-        all.record(lat);
+        all.push_back(lat);
       }
     }
     for (const auto& [k, lat] : newest) {
-      if (k >= window[0] && k <= window[1]) last.record(lat);
+      if (k >= window[0] && k <= window[1]) last.push_back(lat);
     }
   }
   r.window = window[1] - window[0] + 1;
-  r.p50 = all.percentile(0.5);
-  r.p99 = all.percentile(0.99);
-  r.max = all.max();
-  r.last_p50 = last.percentile(0.5);
-  r.last_p99 = last.percentile(0.99);
+  auto percentile = [](std::vector<Nanos>& v, double p) -> Nanos {
+    if (v.empty()) return 0;
+    const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
+    return v[i];
+  };
+  r.p50 = percentile(all, 0.5);
+  r.p99 = percentile(all, 0.99);
+  r.max = all.empty() ? 0 : *std::max_element(all.begin(), all.end());
+  r.last_p50 = percentile(last, 0.5);
+  r.last_p99 = percentile(last, 0.99);
   if (write(result_fd, &r, sizeof r) != static_cast<ssize_t>(sizeof r)) _exit(1);
   _exit(0);
 }
@@ -180,6 +189,7 @@ int main(int argc, char** argv) {
   app.add_option("--decimation", o.decimation, "publish every Nth cycle")->check(CLI::PositiveNumber);
   app.add_option("--priority", o.priority, "SCHED_FIFO priority of the cycle thread (0 = SCHED_OTHER)");
   app.add_option("--cpu", o.cpu, "pin the cycle thread");
+  app.add_option("--publisher-priority", o.publisher_priority, "SCHED_FIFO priority of the publisher thread (0 = SCHED_OTHER)");
   app.add_option("--domain", o.domain, "DDS domain")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
 
@@ -208,7 +218,13 @@ int main(int argc, char** argv) {
   Loop loop(o);
   std::atomic<bool> publishing{true};
   std::thread rt([&] { loop.rt_thread(); });
+  bool publisher_rt = false;
   std::thread publisher([&] {
+    if (o.publisher_priority > 0) {
+      sched_param sp{};
+      sp.sched_priority = o.publisher_priority;
+      publisher_rt = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+    }
     mdds::CycleTelemetry t;
     while (publishing.load()) {
       bool any = false;
@@ -259,8 +275,9 @@ int main(int argc, char** argv) {
   }
 
   const double share = r.window ? static_cast<double>(r.received) / static_cast<double>(r.window) : 0.0;
-  std::printf("dds-bench: %d axes at %.0f Hz, %.0f s per phase, batch %d, decimation %d, cycle thread %s\n", o.axes, o.rate_hz,
-              o.duration_s, o.batch, o.decimation, loop.realtime ? "SCHED_FIFO" : "SCHED_OTHER");
+  std::printf("dds-bench: %d axes at %.0f Hz, %.0f s per phase, batch %d, decimation %d, cycle thread %s, publisher %s\n", o.axes,
+              o.rate_hz, o.duration_s, o.batch, o.decimation, loop.realtime ? "SCHED_FIFO" : "SCHED_OTHER",
+              publisher_rt ? "SCHED_FIFO" : "SCHED_OTHER");
   std::printf("delivered to recorder   %llu / %llu cycles = %.4f %%  (goal >= 99.9 %%)\n",
               static_cast<unsigned long long>(r.received), static_cast<unsigned long long>(r.window), 100.0 * share);
   std::printf("latency t_k -> receipt  p50 %.3f ms  p99 %.3f ms  max %.3f ms  (goal p99 <= 2 ms)\n", static_cast<double>(r.p50) / 1e6,
