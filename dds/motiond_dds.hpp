@@ -30,6 +30,18 @@ struct MotiondDdsSetup {
 ///  - the command handler: this object's own worker thread (the single producer of the
 ///    daemon's command queue into the cycle);
 ///  - counters(): any thread.
+///
+/// Wiring, in the daemon's non-RT set-up and publisher thread:
+///
+///   MotiondDdsSetup setup;                    // from Config: domain, transport, security,
+///   setup.validation.axes = {...};            //   rates, axis names + limits in group order
+///   rt::SpscQueue<Command, 16> commands;      // worker thread → RT cycle
+///   MotiondDds dds(setup, [&](const Command& c) { return commands.try_push(c); },
+///                  [&](const CommandRequest& q, const Reply& r) { log(q, r); });
+///   // publisher thread loop:
+///   while (state_ring.try_pop(cycle)) dds.publish_cycle(cycle);
+///   while (event_ring.try_pop(event)) dds.publish_event(event);
+///   if (dds.stats_due(now)) dds.publish_stats(report);   // report copied from a LatestValue
 class MotiondDds {
  public:
   MotiondDds(const MotiondDdsSetup& setup, CommandServer::Handler handler, CommandServer::ReplyObserver observer = {});
