@@ -91,6 +91,7 @@ struct MotionClient::Impl {
     }
     // With access control, a participant without the right to publish commands is refused here;
     // that is the expected outcome for a read-only identity, not an error.
+    if (!options.commands) return;
     try {
       command_writer = p.publisher()->create_datawriter(
           p.topic(topic::kCommand, fdds::TypeSupport(new msg::CommandPubSubType())), qos::request_writer(8));
@@ -164,9 +165,9 @@ struct MotionClient::Impl {
   }
 
   bool command_matched() const {
+    if (command_writer == nullptr) return true;
     fdds::SubscriptionMatchedStatus reply_status;
     reply_reader->get_subscription_matched_status(reply_status);
-    if (command_writer == nullptr) return true;
     fdds::PublicationMatchedStatus status;
     command_writer->get_publication_matched_status(status);
     return status.current_count > 0 && reply_status.current_count > 0;

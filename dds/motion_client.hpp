@@ -26,6 +26,7 @@ class MotionClient {
     std::function<void(const StateSample&)> on_state;
     std::function<void(const rt::Event&)> on_event;
     std::string client_id;        ///< empty = "motionctl-<pid>-<random>"
+    bool commands = true;         ///< false: a read-only client, no command writer at all
   };
 
   MotionClient(Participant& participant, Options options);

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -54,7 +56,8 @@ const char* drive_state_name(std::uint8_t raw) {
 
 class Session {
  public:
-  Session(const Global& g, motion::dds::MotionClient::Options options = {}) : g_(g) {
+  Session(const Global& g, bool commands, motion::dds::MotionClient::Options options = {}) : g_(g) {
+    options.commands = commands;
     motion::dds::ParticipantConfig pc;
     pc.domain_id = g.domain;
     pc.name = "motionctl";
@@ -248,6 +251,13 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
 
+  // Fast DDS logs to stdout by default; stdout is for data (and --json), so its messages go to
+  // stderr, errors only.
+  namespace flog = eprosima::fastdds::dds;
+  flog::Log::ClearConsumers();
+  flog::Log::RegisterConsumer(std::unique_ptr<flog::LogConsumer>(new flog::StdoutErrConsumer));
+  flog::Log::SetVerbosity(flog::Log::Error);
+
   try {
     if (plot->parsed()) {
       motion::motionctl::plot_csv(plot_in, plot_out);
@@ -255,7 +265,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (status->parsed()) {
-      Session s(g);
+      Session s(g, false);
       auto st = s.state();
       auto stats = s.client().latest_stats();
       if (g.json) {
@@ -266,7 +276,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (watch->parsed()) {
-      Session s(g);
+      Session s(g, false);
       for (int i = 0; watch_count == 0 || i < watch_count; ++i) {
         auto st = s.state();
         if (g.json) {
@@ -280,10 +290,10 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (enable->parsed()) Session(g).command(simple(CommandKind::kEnable));
-    if (disable->parsed()) Session(g).command(simple(CommandKind::kDisable));
-    if (stop->parsed()) Session(g).command(simple(CommandKind::kQuickStop));
-    if (reset->parsed()) Session(g).command(simple(CommandKind::kFaultReset));
+    if (enable->parsed()) Session(g, true).command(simple(CommandKind::kEnable));
+    if (disable->parsed()) Session(g, true).command(simple(CommandKind::kDisable));
+    if (stop->parsed()) Session(g, true).command(simple(CommandKind::kQuickStop));
+    if (reset->parsed()) Session(g, true).command(simple(CommandKind::kFaultReset));
     if (move->parsed()) {
       CommandRequest r = simple(CommandKind::kMove);
       r.axes = move_axes;
@@ -292,23 +302,23 @@ int main(int argc, char** argv) {
       r.acceleration_limit_rad_s2 = move_a;
       r.jerk_limit_rad_s3 = move_j;
       r.trajectory_type = profile_code(move_profile);
-      Session(g).command(r);
+      Session(g, true).command(r);
     }
     if (jog->parsed()) {
       CommandRequest r = simple(CommandKind::kJog);
       r.axes = jog_axes;
       r.values = jog_velocities;
       r.deadline_ns = motion::rt::from_seconds(jog_deadline_ms * 1e-3);
-      Session(g).command(r);
+      Session(g, true).command(r);
     }
     if (gains_set->parsed()) {
       CommandRequest r = simple(CommandKind::kSetGains);
       r.axes = gain_axes;
       r.gains = new_gains;
-      Session(g).command(r);
+      Session(g, true).command(r);
     }
     if (gains_get->parsed()) {
-      Session s(g);
+      Session s(g, false);
       auto stats = s.client().latest_stats();
       json axes = json::array();
       for (std::size_t i = 0; i < stats->axis_names.size() && i < stats->gains.size(); ++i) {
@@ -333,7 +343,7 @@ int main(int argc, char** argv) {
         if (names.empty()) names = s.axis_names;
         cycles.insert(cycles.end(), s.cycles.begin(), s.cycles.end());
       };
-      Session s(g, o);
+      Session s(g, false, o);
       recording = true;
       const auto t0 = std::chrono::steady_clock::now();
       const bool tty = isatty(STDERR_FILENO);

@@ -12,7 +12,8 @@ motion_test(dds_security_test LABELS integration SOURCES security_test.cpp LIBS 
 target_compile_definitions(dds_security_test PRIVATE MOTION_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/tools/make-test-pki.sh")
 
 motion_test(dds_motionctl_test LABELS integration SOURCES motionctl_test.cpp LIBS motion_dds_fake nlohmann_json::nlohmann_json)
-target_compile_definitions(dds_motionctl_test PRIVATE MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
+target_compile_definitions(dds_motionctl_test PRIVATE MOTIONCTL_PATH="$<TARGET_FILE:motionctl>"
+                           MOTION_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/tools/make-test-pki.sh")
 add_dependencies(dds_motionctl_test motionctl)
 
 motion_test(dds_loopback_test LABELS integration SOURCES loopback_only_test.cpp LIBS motion_dds_fake)

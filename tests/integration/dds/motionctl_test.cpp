@@ -154,5 +154,31 @@ TEST_F(MotionctlTest, GainsSetThenGet) {
   }));
 }
 
+TEST_F(MotionctlTest, WithSecurityTheMonitorReadsAndTheOperatorCommands) {
+  const std::string pki = dir_ + "/pki";
+  ASSERT_EQ(std::system((std::string(MOTION_PKI_SCRIPT) + " " + pki + " > /dev/null").c_str()), 0);
+  FakeMotiond::Options o;
+  o.participant = participant_config(domain_, "motiond");
+  o.participant.security = SecurityConfig::from_pki_dir(pki, "motiond");
+  o.telemetry = fast_stats();
+  daemon_ = std::make_unique<FakeMotiond>(o);
+
+  CliRun status = motionctl("--pki " + pki + " --identity monitor --json status");
+  ASSERT_EQ(status.status, 0) << status.err;
+  EXPECT_EQ(nlohmann::json::parse(status.out)["axes"].size(), 2u);  // stdout is pure JSON
+
+  CliRun refused = motionctl("--pki " + pki + " --identity monitor enable");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("not permitted"), std::string::npos) << refused.err;
+  EXPECT_EQ(daemon_->command_counters().received, 0u);
+
+  CliRun plain = motionctl("--timeout 1 status");  // no security at all: finds nobody
+  EXPECT_EQ(plain.status, 2);
+
+  CliRun ok = motionctl("--pki " + pki + " --identity operator enable");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(eventually([&] { return daemon_->group_state() == GroupState::kEnabled; }));
+}
+
 }  // namespace
 }  // namespace motion::dds::testing
