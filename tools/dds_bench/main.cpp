@@ -47,6 +47,7 @@ struct Options {
   int decimation = 1;
   int priority = 80;
   int publisher_priority = 0;
+  int recorder_priority = 0;
   int cpu = -1;
   int domain = 0;
 };
@@ -63,6 +64,12 @@ void run_recorder(const Options& o, int go_fd, int result_fd) {
   std::uint64_t window[2];
   char go = 0;
   if (read(go_fd, &go, 1) != 1) _exit(1);
+  if (o.recorder_priority > 0) {
+    // Set before Fast DDS starts its threads, which inherit it.
+    sched_param sp{};
+    sp.sched_priority = o.recorder_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) std::fprintf(stderr, "dds-bench: recorder stays SCHED_OTHER\n");
+  }
   mdds::force_inter_process_delivery();
   mdds::ParticipantConfig pc;
   pc.domain_id = o.domain;
@@ -189,6 +196,8 @@ int main(int argc, char** argv) {
   app.add_option("--decimation", o.decimation, "publish every Nth cycle")->check(CLI::PositiveNumber);
   app.add_option("--priority", o.priority, "SCHED_FIFO priority of the cycle thread (0 = SCHED_OTHER)");
   app.add_option("--cpu", o.cpu, "pin the cycle thread");
+  app.add_option("--recorder-priority", o.recorder_priority,
+                 "SCHED_FIFO priority of the recorder process, all its threads (0 = SCHED_OTHER)");
   app.add_option("--publisher-priority", o.publisher_priority, "SCHED_FIFO priority of the publisher thread (0 = SCHED_OTHER)");
   app.add_option("--domain", o.domain, "DDS domain")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
