@@ -52,7 +52,7 @@ struct CanDriveConfig {
   double heartbeat_producer_ms = 20;  ///< the drive's 1017h
   double heartbeat_consumer_ms = 60;  ///< the master declares the drive lost after this
   int abort_connection_option = 3;    ///< 6007h: 1 fault, 2 disable voltage, 3 quick stop
-  std::vector<std::vector<std::vector<int>>> rpdos;  ///< explicit mapping, else the default
+  std::vector<std::vector<std::vector<int>>> rpdos;  ///< explicit mapping ([index, sub] in decimal), else the default
   std::vector<std::vector<std::vector<int>>> tpdos;
 };
 

@@ -19,6 +19,17 @@ log:
   level: info
   status_interval_s: 2.0
 
+# Telemetry and commands over DDS (Fast DDS); `enabled: false` turns it off.
+dds:
+  domain_id: 0
+  shared_memory: true
+  udp_interfaces: [127.0.0.1]   # UDP only on these interfaces; loopback keeps DDS on this machine
+  initial_peers: [127.0.0.1]    # unicast discovery; no multicast
+  state_decimation: 1  # every cycle into motiond/state ...
+  state_batch: 10      # ... ten cycles per message
+  joint_states_rate_hz: 100.0   # rt/joint_states (sensor_msgs/JointState, readable by ROS 2)
+  stats_rate_hz: 1.0
+
 axes:
   - name: shoulder
     torque_limit_nm: 200.0
@@ -77,13 +88,3 @@ program:
   dwell_s: 0.5
   repeat: true
 
-dds:
-  enabled: true        # telemetry and commands over DDS (Fast DDS)
-  domain_id: 0
-  shared_memory: true
-  udp_interfaces: [127.0.0.1]   # UDP only on these interfaces; loopback keeps DDS on this machine
-  initial_peers: [127.0.0.1]    # unicast discovery; no multicast
-  state_decimation: 1  # every cycle into motiond/state ...
-  state_batch: 10      # ... ten cycles per message
-  joint_states_rate_hz: 100.0   # rt/joint_states (sensor_msgs/JointState, readable by ROS 2)
-  stats_rate_hz: 1.0

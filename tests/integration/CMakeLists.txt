@@ -4,7 +4,7 @@ motion_test(cycle_allocation_test LABELS integration
 
 motion_test(motiond_cli_test LABELS integration
   SOURCES motiond_cli_test.cpp
-  LIBS motion_config nlohmann_json::nlohmann_json)
+  LIBS motion_config motion_test_subprocess nlohmann_json::nlohmann_json)
 target_compile_definitions(motiond_cli_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
 add_dependencies(motiond_cli_test motiond)
 
@@ -16,3 +16,10 @@ target_compile_definitions(example_configs_test PRIVATE MOTION_EXAMPLES_DIR="${P
 motion_test(jog_deadline_test LABELS integration
   SOURCES jog_deadline_test.cpp
   LIBS motion_daemon)
+
+motion_test(motiond_dds_test LABELS integration
+  SOURCES motiond_dds_test.cpp
+  LIBS motion_config motion_test_subprocess nlohmann_json::nlohmann_json)
+target_compile_definitions(motiond_dds_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>"
+  MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
+add_dependencies(motiond_dds_test motiond motionctl)

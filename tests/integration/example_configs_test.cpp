@@ -2,6 +2,8 @@
 // fault, tracking well inside its following-error limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -57,13 +59,28 @@ TEST_P(ExampleConfig, LoadsAndRunsItsProgramWithoutFaults) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleConfig, ::testing::ValuesIn(example_files()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string name = std::filesystem::path(param.param).stem().string();
                            for (char& c : name) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            }
                            return name;
                          });
+
+}  // namespace
+}  // namespace motion
+
+namespace motion {
+namespace {
+
+// The CAN examples need a CAN interface to run; here they must at least be valid.
+TEST(CanExampleConfig, IsValid) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(MOTION_EXAMPLES_DIR) + "/can")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const config::Config cfg = config::load_file(entry.path().string());
+    EXPECT_EQ(cfg.buses.front().backend, "canopen") << entry.path();
+  }
+}
 
 }  // namespace
 }  // namespace motion

@@ -1,7 +1,5 @@
 // motiond as its users meet it: the command line, exit codes, the exit summary and SIGTERM.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,50 +15,14 @@
 
 #include "config/hash.hpp"
 #include "config/loader.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace {
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using motion::test::ProcessResult;
 
-/// Runs motiond with `args`; if `term_after_ms` > 0, sends SIGTERM after that long.
 ProcessResult run_motiond(const std::vector<std::string>& args, int term_after_ms = 0) {
-  int pipefd[2];
-  EXPECT_EQ(pipe(pipefd), 0);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(pipefd[1], STDOUT_FILENO);
-    dup2(pipefd[1], STDERR_FILENO);
-    close(pipefd[0]);
-    std::vector<char*> argv;
-    std::string path = MOTIOND_PATH;
-    argv.push_back(path.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(path.c_str(), argv.data());
-    _exit(127);
-  }
-  close(pipefd[1]);
-  std::thread killer;
-  if (term_after_ms > 0) {
-    killer = std::thread([pid, term_after_ms] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(term_after_ms));
-      kill(pid, SIGTERM);
-    });
-  }
-  ProcessResult r;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(pipefd[0], buf, sizeof buf)) > 0) r.output.append(buf, static_cast<std::size_t>(n));
-  close(pipefd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (killer.joinable()) killer.join();
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return motion::test::run_process(MOTIOND_PATH, args, term_after_ms);
 }
 
 std::string temp_path(const std::string& name) {

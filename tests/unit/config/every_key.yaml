@@ -1,4 +1,5 @@
-# Every key the loader knows, each with a value other than its default (the test checks both).
+# Every key the loader knows, each with a value other than its default (the test checks both);
+# the PDO objects are [index, sub-index] in decimal, sub-indices made non-zero for that reason.
 # backend, plant and law have a single choice today, so they are the exception.
 clock: sim
 rt:
@@ -10,6 +11,8 @@ rt:
   enforce: true
   overrun_limit: 3
   stack_prefault_kib: 256
+  ready_after_cycles: 50
+  test_stall_after_cycles: 7
 log:
   level: debug
   status_interval_s: 0.5
@@ -24,6 +27,19 @@ axes:
     following_error_limit_rad: 0.1
     encoder_counts_per_rev: 4096
     initial_position_rad: 0.25
+    following_error_velocity_gain_s: 0.02
+    velocity_fault_rad_s: 3.5
+    drive_rated_torque_nm: 60.0
+    can:
+      node_id: 5
+      mode: csp
+      gear_ratio: 50.0
+      rated_torque_mnm: 2500
+      heartbeat_producer_ms: 25
+      heartbeat_consumer_ms: 75
+      abort_connection_option: 1
+      rpdos: [[[24640, 1], [24698, 1]]]
+      tpdos: [[[24641, 1], [24676, 1]], [[24684, 1], [24695, 1]]]
     friction:
       coulomb_nm: 1.5
       static_nm: 1.75
@@ -39,18 +55,57 @@ axes:
     following_error_limit_rad: 0.05
     encoder_counts_per_rev: 1e6
     initial_position_rad: -0.5
+    following_error_velocity_gain_s: 0.01
+    velocity_fault_rad_s: 6.0
+    drive_rated_torque_nm: 25.0
+    can:
+      node_id: 6
+      mode: csv
+      gear_ratio: 2.5
+      rated_torque_mnm: 500
+      heartbeat_producer_ms: 30
+      heartbeat_consumer_ms: 90
+      abort_connection_option: 2
+      rpdos: [[[24640, 1], [24831, 1]]]
+      tpdos: [[[24641, 1], [24676, 1]]]
     friction: {coulomb_nm: 0.25, static_nm: 0.5, stribeck_velocity_rad_s: 0.2, viscous_nm_s: 0.05}
 buses:
   - name: leg_bus
     backend: sim
     plant: rigid_2link
     substeps: 4
+    sync_period_us: 125
+    robot: robots/leg.urdf
+    joint_stiffness_nm_rad: 5000.0
+    interface: can1
+    bitrate_bps: 500000
+    master_heartbeat_ms: 20
+    drive_consumer_time_ms: 150
+    boot_timeout_ms: 2000
     axes: [hip, knee]
 groups:
   - name: leg
     axes: [hip, knee]
     law: pid
     velocity_filter_hz: 200
+    friction_feedforward: true
+    ctc:
+      gains:
+        - {natural_frequency_rad_s: 25.0, damping_ratio: 0.9}
+        - {natural_frequency_rad_s: 35.0, damping_ratio: 1.1}
+    robust_ctc:
+      gains:
+        - {lambda_rad_s: 12.0, k_nm_s: 60.0}
+        - {lambda_rad_s: 14.0, k_nm_s: 8.0}
+      rho: 2.0
+      epsilon: 0.02
+    adaptive_ctc:
+      gains:
+        - {lambda_rad_s: 16.0, k_nm_s: 70.0}
+        - {lambda_rad_s: 18.0, k_nm_s: 9.0}
+      adaptation_gain: 0.25
+      torque_scale: false
+      constant_bias: false
     pid:
       anti_windup: conditional
       gravity_feedforward: false
@@ -67,3 +122,24 @@ program:
   move_time_s: 1.5
   dwell_s: 0.25
   repeat: false
+recorder:
+  cycles: 500
+  directory: /tmp/motiond-flight
+estop:
+  input_file: /tmp/motiond-estop
+dds:
+  enabled: false
+  domain_id: 7
+  participant_name: leg
+  shared_memory: false
+  udp_interfaces: [localhost, localhost]
+  initial_peers: [localhost, localhost]
+  state_decimation: 2
+  state_batch: 5
+  joint_states_rate_hz: 50.0
+  stats_rate_hz: 2.0
+  frame_id: base_link
+  security:
+    enabled: true
+    pki_dir: /etc/motiond/pki
+    identity: leg_controller

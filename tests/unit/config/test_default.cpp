@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <utility>
 
 #include "config/hash.hpp"
 #include "config_test_support.hpp"
@@ -193,6 +194,16 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
   const Config c = load_file(std::string(MOTION_CONFIG_TEST_DIR) + "/every_key.yaml");
   Config shape;
   shape.axes.resize(c.axes.size());
+  for (std::size_t i = 0; i < c.axes.size(); ++i) {
+    for (auto [from, to] : {std::pair{&c.axes[i].can.rpdos, &shape.axes[i].can.rpdos},
+                            std::pair{&c.axes[i].can.tpdos, &shape.axes[i].can.tpdos}}) {
+      to->resize(from->size());
+      for (std::size_t j = 0; j < from->size(); ++j) {
+        (*to)[j].resize((*from)[j].size());
+        for (std::size_t o = 0; o < (*from)[j].size(); ++o) (*to)[j][o].resize((*from)[j][o].size());
+      }
+    }
+  }
   shape.buses.resize(c.buses.size());
   for (std::size_t i = 0; i < c.buses.size(); ++i)
     shape.buses[i].axes.resize(c.buses[i].axes.size());
@@ -200,7 +211,12 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
   for (std::size_t i = 0; i < c.groups.size(); ++i) {
     shape.groups[i].axes.resize(c.groups[i].axes.size());
     shape.groups[i].pid.gains.resize(c.groups[i].pid.gains.size());
+    shape.groups[i].ctc.gains.resize(c.groups[i].ctc.gains.size());
+    shape.groups[i].robust_ctc.gains.resize(c.groups[i].robust_ctc.gains.size());
+    shape.groups[i].adaptive_ctc.gains.resize(c.groups[i].adaptive_ctc.gains.size());
   }
+  shape.dds.udp_interfaces.resize(c.dds.udp_interfaces.size());
+  shape.dds.initial_peers.resize(c.dds.initial_peers.size());
   shape.program.waypoints.resize(c.program.waypoints.size());
   for (std::size_t i = 0; i < c.program.waypoints.size(); ++i) {
     shape.program.waypoints[i].resize(c.program.waypoints[i].size());

@@ -36,7 +36,9 @@ TEST(LawGuard, NanTorqueIsZeroedAndStopsTheGroupInTheSameCycle) {
   p.limits[0].torque_nm = 10.0;
   p.program.enabled = true;
   p.program.auto_enable = true;
-  AxisGroup g(p, nullptr, std::make_unique<NanAfter>(20));
+  LawBundle law;
+  law.law = std::make_unique<NanAfter>(20);
+  AxisGroup g(p, std::move(law));
   drivers::AxisFeedback fb;
   drivers::AxisCommand cmd;
   g.bind(0, &fb, &cmd);

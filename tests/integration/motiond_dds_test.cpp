@@ -1,0 +1,117 @@
+// motiond over DDS as an operator meets it: the real daemon on the simulated bus, driven by
+// the real motionctl, on a domain of this test's own (shared memory and loopback only).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "config/loader.hpp"
+#include "tests/support/subprocess.hpp"
+
+namespace {
+
+using motion::test::run_process;
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_dds_" + name)).string();
+}
+
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+class MotiondDds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = std::to_string(100 + getpid() % 100);
+    std::string text(motion::config::embedded_default_yaml());
+    replace(text, "domain_id: 0", "domain_id: " + domain_);
+    replace(text, "program:\n  enabled: true", "program:\n  enabled: false");
+    config_path_ = temp_path("motiond.yaml");
+    std::ofstream(config_path_) << text;
+    daemon_ = std::make_unique<motion::test::BackgroundProcess>(
+        MOTIOND_PATH, std::vector<std::string>{"--config", config_path_, "--clock", "real"}, temp_path("motiond.log"));
+  }
+  void TearDown() override {
+    if (daemon_) {
+      EXPECT_EQ(daemon_->terminate(), 0);
+    }
+    std::filesystem::remove(config_path_);
+  }
+  motion::test::ProcessResult ctl(std::vector<std::string> args) {
+    args.insert(args.begin(), {"--domain", domain_, "--timeout", "15"});
+    return run_process(MOTIONCTL_PATH, args);
+  }
+  nlohmann::json status() {
+    const auto r = ctl({"--json", "status"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto start = r.output.find('{');
+    return start == std::string::npos ? nlohmann::json{} : nlohmann::json::parse(r.output.substr(start), nullptr, false);
+  }
+  bool wait_for_state(const std::string& state) {
+    for (int i = 0; i < 40; ++i) {
+      const auto s = status();
+      if (s.is_object() && s.value("group_state", "") == state) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    return false;
+  }
+  std::string domain_;
+  std::string config_path_;
+  std::unique_ptr<motion::test::BackgroundProcess> daemon_;
+};
+
+TEST_F(MotiondDds, IsDiscoveredEnablesMovesRecordsAndRejectsWithAReason) {
+  const auto first = status();
+  ASSERT_TRUE(first.is_object());
+  ASSERT_EQ(first["axes"].size(), 2u);
+  EXPECT_EQ(first["axes"][0]["name"], "shoulder");
+  EXPECT_EQ(first["axes"][1]["name"], "elbow");
+  EXPECT_EQ(first["group_state"], "disabled");
+
+  // Moving a disabled group is refused with its reason, and nothing moves.
+  const auto refused = ctl({"move", "--axis", "elbow", "--position", "0.5"});
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("state"), std::string::npos) << refused.output;
+
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+
+  // Beyond the soft limit: refused, reason named.
+  const auto too_far = ctl({"move", "--axis", "elbow", "--position", "10"});
+  EXPECT_NE(too_far.exit_code, 0);
+  EXPECT_NE(too_far.output.find("limit"), std::string::npos) << too_far.output;
+
+  const auto moved = ctl({"move", "--axis", "elbow", "--position", "0.5"});
+  ASSERT_EQ(moved.exit_code, 0) << moved.output;
+  const std::string csv = temp_path("record.csv");
+  const auto recorded = ctl({"record", "--duration", "3", "--out", csv});
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 2000u);  // about every cycle of 3 s at 1 kHz
+  EXPECT_NE(header.find("elbow"), std::string::npos) << header;
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const auto after = status();
+  EXPECT_NEAR(after["axes"][1]["position_rad"].get<double>(), 0.5, 0.01);
+  EXPECT_NEAR(after["axes"][0]["position_rad"].get<double>(), 0.0, 0.01);  // the shoulder stayed
+  std::filesystem::remove(csv);
+}
+
+}  // namespace

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace motion::test {
+
+struct ProcessResult {
+  int exit_code = -1;  ///< exit status, or 128 + signal
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs `path args...` to completion; if `term_after_ms` > 0, sends SIGTERM after that long.
+ProcessResult run_process(const std::string& path, const std::vector<std::string>& args, int term_after_ms = 0);
+
+/// A process running in the background, its output going to `log_path`.
+class BackgroundProcess {
+ public:
+  BackgroundProcess(const std::string& path, const std::vector<std::string>& args, const std::string& log_path);
+  ~BackgroundProcess();  ///< SIGKILL if still running
+  BackgroundProcess(const BackgroundProcess&) = delete;
+  BackgroundProcess& operator=(const BackgroundProcess&) = delete;
+  /// Sends SIGTERM and waits; returns the exit code (128 + signal if killed).
+  int terminate();
+
+ private:
+  pid_t pid_ = -1;
+};
+
+}  // namespace motion::test
