@@ -54,6 +54,10 @@ void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcep
 
 void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit, drivers::EventSink& events) noexcept {
   events.post(Severity::kFault, code, axis, value, limit);
+  if (code == EventCode::kNonFinite || code == EventCode::kFeedbackStale || code == EventCode::kPositionLimit ||
+      code == EventCode::kVelocityLimit) {
+    drive_side_stop_ = true;
+  }
   if (state_ == GroupState::kFault || state_ == GroupState::kFinished) return;
   if (state_ == GroupState::kShutdown) return;  // already stopping for good
   start_stop(GroupState::kFault, events);
@@ -82,6 +86,7 @@ void AxisGroup::apply(const GroupCommand& c, drivers::EventSink& events) noexcep
         fault_reset_cycles_ = 3;  // low, high (the rising edge), low
         drive_faulted_.fill(false);
         stale_cycles_.fill(0);
+        drive_side_stop_ = false;
         set_state(GroupState::kDisabled, events);
       }
       break;
@@ -161,6 +166,8 @@ bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, driv
       const bool fault_ramp = state_ == GroupState::kStopping && after_stop_ == GroupState::kFault;
       if (err > err_limit && !fault_ramp) {
         fault_stop(EventCode::kFollowingError, axis, err, err_limit, events);
+      } else if (fault_ramp && err > 2.0 * err_limit) {
+        drive_side_stop_ = true;  // the law has lost the axis during the stop: the drives take over
       }
       const double speed = std::abs(state_estimate_.velocity[i]);
       if (speed > lim.velocity_fault_rad_s && !fault_ramp) {
@@ -263,7 +270,8 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSi
 void AxisGroup::compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
   // While enabling the law already runs on reference = measurement (its output is the holding
   // torque), so the drives take over the load bumplessly when their brakes open.
-  const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled || state_ == GroupState::kStopping ||
+  const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled ||
+                           (state_ == GroupState::kStopping && !drive_side_stop_) ||
                            (state_ == GroupState::kShutdown && torque_scale_ > 0.0);
   if (!controlling) {
     tau_.setZero();
@@ -303,8 +311,10 @@ void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
   switch (state_) {
     case GroupState::kEnabling:
     case GroupState::kEnabled:
-    case GroupState::kStopping:
       goal = Goal::kEnabled;
+      break;
+    case GroupState::kStopping:
+      goal = drive_side_stop_ ? Goal::kQuickStop : Goal::kEnabled;
       break;
     case GroupState::kShutdown:
       goal = torque_scale_ > 0.0 ? Goal::kEnabled : Goal::kDisabled;

@@ -113,6 +113,10 @@ class AxisGroup {
   rt::Nanos state_since_ = 0;
   rt::Nanos now_ = 0;
   bool pending_enable_ = false;
+  /// The fault came from the feedback itself (NaN, stale, a jump beyond a limit), or the law lost
+  /// the axis during the stop ramp: the law cannot be trusted to stop it, so the drives do
+  /// (CiA 402 quick stop, controlword 0x0002) while the reference ramps down.
+  bool drive_side_stop_ = false;
   int fault_reset_cycles_ = 0;
   double torque_scale_ = 1.0;
   bool moving_ = false;
