@@ -9,7 +9,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -100,9 +99,14 @@ bool wait_for_log(const Child& c, const std::string& text, double seconds) {
 
 /// The dump file named by the e_stop fault line, checked to hold `cycles` cycles of 2 axes.
 void expect_dump(const std::string& log, int cycles) {
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("fault e_stop axis -1 .* recorder (\\S+\\.csv)"))) << log;
-  const std::string path = m[1];
+  const auto line_at = log.find("fault e_stop axis -1 ");
+  ASSERT_NE(line_at, std::string::npos) << log;
+  const std::string fault_line = log.substr(line_at, log.find('\n', line_at) - line_at);
+  const auto rec = fault_line.find(" recorder ");
+  ASSERT_NE(rec, std::string::npos) << fault_line;
+  const std::string path = fault_line.substr(rec + 10, fault_line.find(' ', rec + 10) - (rec + 10));
+  ASSERT_GT(path.size(), 4u);
+  EXPECT_EQ(path.substr(path.size() - 4), ".csv");
   EXPECT_NE(log.find("flight recorder: wrote " + path), std::string::npos) << log;
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
@@ -202,16 +206,20 @@ TEST(ServiceCli, CheckConfigListsEveryErrorAsFileLineColumn) {
     const auto at = yaml.find(needle);
     return 1 + static_cast<int>(std::count(yaml.begin(), yaml.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   };
-  const std::regex format(R"(^(\S+):(\d+):(\d+): (\S+): (.+)$)");
+  // file:line:column: key: reason
   std::istringstream lines(out);
   std::string line;
   std::vector<std::pair<std::string, int>> found;  // key, line
   while (std::getline(lines, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, format)) {
-      EXPECT_EQ(m[1], cfg);
-      found.emplace_back(m[4], std::stoi(m[2]));
-    }
+    if (line.rfind(cfg + ":", 0) != 0) continue;
+    std::istringstream rest(line.substr(cfg.size() + 1));
+    int l = 0, col = 0;
+    char c1 = 0, c2 = 0, space = 0;
+    std::string key;
+    rest >> l >> c1 >> col >> c2 >> std::noskipws >> space >> std::skipws >> key;
+    ASSERT_TRUE(rest && c1 == ':' && c2 == ':' && space == ' ' && l > 0 && col > 0 && key.back() == ':') << line;
+    key.pop_back();
+    found.emplace_back(key, l);
   }
   ASSERT_EQ(found.size(), 3u) << out;
   EXPECT_EQ(found[0].first, "axes[0].torque_limit_nm");

@@ -56,7 +56,7 @@ TEST(FlightRecorder, RecordingDoesNotAllocate) {
   EXPECT_EQ(test::disarm_alloc_trap(), 0u);
 }
 
-TEST(FlightRecorder, SnapshotsUnderAConcurrentWriterAreConsecutive) {
+TEST(FlightRecorder, SnapshotsUnderAConcurrentWriterAreOrderedAndUntorn) {
   FlightRecorder r(1, 256);
   std::atomic<bool> done{false};
   std::thread writer([&] {
@@ -66,9 +66,11 @@ TEST(FlightRecorder, SnapshotsUnderAConcurrentWriterAreConsecutive) {
     r.request_freeze();
     while (!r.frozen()) std::this_thread::yield();
     const auto snap = r.snapshot(0);
+    // Oldest first; a gap only where samples arrived while frozen (the writer counts on).
     for (std::size_t i = 1; i < snap.size(); ++i) {
-      ASSERT_EQ(snap[i].cycle, snap[i - 1].cycle + 1);
+      ASSERT_GT(snap[i].cycle, snap[i - 1].cycle);
       ASSERT_EQ(snap[i].position_rad[0], static_cast<double>(snap[i].cycle));  // no torn sample
+      ASSERT_EQ(snap[i].position_rad[1], -static_cast<double>(snap[i].cycle));
     }
     r.release();
   }

@@ -1,0 +1,3 @@
+clock: sim
+clock: real
+log: {level: verbose, status_interval_s: -1}

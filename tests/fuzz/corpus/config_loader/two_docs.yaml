@@ -1,0 +1,4 @@
+---
+clock: sim
+---
+clock: real
