@@ -12,6 +12,20 @@
 namespace motion::rt {
 namespace {
 
+// Sanitizer runtimes map terabytes of shadow memory; mlockall(MCL_FUTURE) there would try to
+// lock it all, so sanitizer builds skip memory locking and say so.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitizerBuild = true;
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+
 std::string errno_text(int err) { return std::string(std::strerror(err)); }
 
 // Touches `bytes` of stack below the caller so those pages are mapped (and locked) before the
@@ -49,7 +63,9 @@ std::string RtReport::failures() const {
 
 RtReport prepare_process(const RtSettings& settings) {
   RtReport report;
-  if (settings.lock_memory) {
+  if (settings.lock_memory && kSanitizerBuild) {
+    report.steps.push_back({"mlockall", true, "skipped (sanitizer build: shadow memory cannot be locked)"});
+  } else if (settings.lock_memory) {
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       report.steps.push_back({"mlockall", true, "current and future pages locked"});
     } else {
