@@ -2,7 +2,13 @@ motion_test(daemon_test LABELS unit
   SOURCES watchdog_test.cpp rt_self_check_test.cpp event_flood_test.cpp law_guard_test.cpp
   LIBS motion_daemon)
 
-# Separate: it links the allocation trap, which replaces the process's allocator.
 motion_test(flight_recorder_test LABELS unit
   SOURCES flight_recorder_test.cpp
-  LIBS motion_daemon motion_alloc_trap)
+  LIBS motion_daemon)
+
+# The allocation trap replaces the process's allocator, which the sanitizer runtimes own.
+if(NOT MOTION_SANITIZE_ADDRESS AND NOT MOTION_SANITIZE_THREAD)
+  motion_test(flight_recorder_alloc_test LABELS unit
+    SOURCES flight_recorder_alloc_test.cpp
+    LIBS motion_daemon motion_alloc_trap)
+endif()

@@ -12,7 +12,6 @@
 
 #include "daemon/fault_dump.hpp"
 #include "daemon/flight_recorder.hpp"
-#include "tests/support/alloc_trap.hpp"
 
 namespace motion::daemon {
 namespace {
@@ -46,14 +45,6 @@ TEST(FlightRecorder, KeepsTheLastNCyclesOldestFirst) {
   r.release();
   r.record(sample(0, 251));
   EXPECT_FALSE(r.frozen());
-}
-
-TEST(FlightRecorder, RecordingDoesNotAllocate) {
-  FlightRecorder r(1, 1000);
-  const CycleSample s = sample(0, 1);
-  test::arm_alloc_trap();
-  for (int i = 0; i < 100000; ++i) r.record(s);
-  EXPECT_EQ(test::disarm_alloc_trap(), 0u);
 }
 
 TEST(FlightRecorder, SnapshotsUnderAConcurrentWriterAreOrderedAndUntorn) {
