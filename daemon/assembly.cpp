@@ -147,6 +147,19 @@ rt::RtSettings rt_settings(const config::Config& c) {
   return s;
 }
 
+Naming make_naming(const config::Config& config) {
+  Naming n;
+  for (const auto& g : config.groups) {
+    n.groups.push_back(g.name);
+    n.group_axes.push_back(g.axes);
+  }
+  for (const auto& b : config.buses) {
+    n.buses.push_back(b.name);
+    n.bus_axes.push_back(b.axes);
+  }
+  return n;
+}
+
 std::vector<std::string> group_axis_names(const config::Config& c, std::size_t group) {
   return group < c.groups.size() ? c.groups[group].axes : std::vector<std::string>{};
 }

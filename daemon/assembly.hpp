@@ -6,6 +6,7 @@
 
 #include "config/config.hpp"
 #include "daemon/motion_cycle.hpp"
+#include "daemon/supervisor.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/rt_setup.hpp"
 
@@ -20,6 +21,9 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& config);
 rt::LoopConfig loop_config(const config::Config& config, double duration_s);
 
 rt::RtSettings rt_settings(const config::Config& config);
+
+/// Names of groups, buses and their axes, for logs that report by index.
+Naming make_naming(const config::Config& config);
 
 /// Axis names of a group in group order, for reports.
 std::vector<std::string> group_axis_names(const config::Config& config, std::size_t group);

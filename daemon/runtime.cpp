@@ -60,18 +60,6 @@ RunSummary collect(const config::Config& config, const rt::CycleLoop& loop, Moti
   return s;
 }
 
-Naming naming(const config::Config& config) {
-  Naming n;
-  for (const auto& g : config.groups) {
-    n.groups.push_back(g.name);
-    n.group_axes.push_back(g.axes);
-  }
-  for (const auto& b : config.buses) {
-    n.buses.push_back(b.name);
-    n.bus_axes.push_back(b.axes);
-  }
-  return n;
-}
 
 }  // namespace
 
@@ -106,7 +94,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   if (stall_hook) spdlog::warn("TEST HOOK rt.test_stall_after_cycles: the loop stalls after {} cycles", config.rt.test_stall_after_cycles);
   rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), stall_hook ? static_cast<rt::CycleTask&>(stall) : *cycle);
 
-  Supervisor supervisor(loop, *cycle, naming(config), config.log.status_interval_s);
+  Supervisor supervisor(loop, *cycle, make_naming(config), config.log.status_interval_s);
   ServiceLink service(config, loop, *cycle, supervisor);
   std::unique_ptr<DdsLink> dds;
   if (config.dds.enabled) {

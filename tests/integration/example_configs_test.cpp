@@ -52,7 +52,9 @@ TEST_P(ExampleConfig, LoadsAndRunsItsProgramWithoutFaults) {
       const auto it = std::find_if(cfg.axes.begin(), cfg.axes.end(), [&](const auto& a) { return a.name == axes[i]; });
       ASSERT_NE(it, cfg.axes.end());
       const double rms = cycle->group(g).rms_error(i);
-      EXPECT_GT(rms, 0.0) << axes[i];
+      if (cfg.program.enabled && cfg.program.group == cfg.groups[g].name) {
+        EXPECT_GT(rms, 0.0) << axes[i];  // it moved
+      }
       EXPECT_LT(rms, 0.1 * it->following_error_limit_rad) << axes[i];
     }
   }

@@ -100,9 +100,7 @@ int main(int argc, char** argv) {
   motion::soak::FaultInjector injector(*cycle, *bus, sim, loop_config.overrun_limit, seed, speed);
   motion::rt::CycleLoop loop(*clock, loop_config, injector);
 
-  std::vector<std::string> group_names;
-  for (const auto& g : config.groups) group_names.push_back(g.name);
-  motion::daemon::Supervisor supervisor(loop, *cycle, group_names, 0.0);
+  motion::daemon::Supervisor supervisor(loop, *cycle, motion::daemon::make_naming(config), 0.0);
   motion::daemon::ServiceLink service(config, loop, *cycle, supervisor);
 
   std::deque<motion::rt::Event> faults;  // fault events not yet matched to an injection

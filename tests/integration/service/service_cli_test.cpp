@@ -99,7 +99,7 @@ bool wait_for_log(const Child& c, const std::string& text, double seconds) {
 
 /// The dump file named by the e_stop fault line, checked to hold `cycles` cycles of 2 axes.
 void expect_dump(const std::string& log, int cycles) {
-  const auto line_at = log.find("fault e_stop axis -1 ");
+  const auto line_at = log.find("fault e_stop: group arm ");
   ASSERT_NE(line_at, std::string::npos) << log;
   const std::string fault_line = log.substr(line_at, log.find('\n', line_at) - line_at);
   const auto rec = fault_line.find(" recorder ");
@@ -138,7 +138,7 @@ TEST(ServiceCli, Sigusr1IsAnEStopThatLatchesAndDumpsTheFlightRecorder) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // fill the recorder past its size
   kill(c.pid, SIGUSR1);
   ASSERT_TRUE(wait_for_log(c, "flight recorder: wrote", 5)) << read_all(c.log);
-  ASSERT_TRUE(wait_for_log(c, "group state stopping -> fault", 5)) << read_all(c.log);
+  ASSERT_TRUE(wait_for_log(c, "group arm state stopping -> fault", 5)) << read_all(c.log);
   kill(c.pid, SIGTERM);
   EXPECT_EQ(wait_exit(c), 0);
   const std::string log = read_all(c.log);
@@ -155,7 +155,7 @@ TEST(ServiceCli, EStopInputFileStopsTheGroup) {
   ASSERT_TRUE(wait_for_log(c, "ready:", 10)) << read_all(c.log);
   EXPECT_EQ(read_all(c.log).find("e-stop"), std::string::npos);
   std::ofstream(d / "estop") << "1";
-  ASSERT_TRUE(wait_for_log(c, "group state stopping -> fault", 5)) << read_all(c.log);
+  ASSERT_TRUE(wait_for_log(c, "group arm state stopping -> fault", 5)) << read_all(c.log);
   kill(c.pid, SIGTERM);
   EXPECT_EQ(wait_exit(c), 0);
   const std::string log = read_all(c.log);
