@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config/loader.hpp"
+#include "tests/support/text.hpp"
 
 namespace {
 
@@ -29,19 +30,8 @@ struct Message {
   std::string text;
 };
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string replace_once(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using motion::test::read_all;
+using motion::test::replace_once;
 
 class NotifyHarness {
  public:
