@@ -273,7 +273,7 @@ void CanOpenBus::handle(const CanFrame& f, EventSink& events) noexcept {
   }
   if (f.is_echo()) {
     if (is_sync(f) && f.rx_ns != 0) {
-      last_sync_ns_ = f.rx_ns;  // the kernel's stamp of our SYNC going out: the DC reference
+      note_sync(f.rx_ns);  // the kernel's stamp of our SYNC going out: the DC reference
       sync_echo_seen_ = true;
     }
     return;
@@ -296,7 +296,7 @@ void CanOpenBus::handle(const CanFrame& f, EventSink& events) noexcept {
       a.tpdo_seen_mask = static_cast<std::uint8_t>(a.tpdo_seen_mask | (1u << r.pdo));
       a.last_rx = f.rx_ns;
       if (static_cast<int>(r.pdo) == a.timestamp_tpdo && last_sync_ns_ != 0) {
-        a.clock.add(last_sync_ns_, a.in.timestamp_us);
+        a.clock.add_matched(sync_history_.data(), sync_history_count_, a.in.timestamp_us);
       }
       return;
     }
@@ -331,6 +331,15 @@ void CanOpenBus::handle(const CanFrame& f, EventSink& events) noexcept {
     }
     case Kind::kNone: return;
   }
+}
+
+void CanOpenBus::note_sync(rt::Nanos t) noexcept {
+  last_sync_ns_ = t;
+  if (sync_history_count_ == kSyncHistory) {
+    for (std::size_t i = 1; i < kSyncHistory; ++i) sync_history_[i - 1] = sync_history_[i];
+    --sync_history_count_;
+  }
+  sync_history_[sync_history_count_++] = t;
 }
 
 BusStatus CanOpenBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& events) noexcept {
@@ -426,7 +435,7 @@ BusStatus CanOpenBus::transmit(rt::Nanos t_k, const ProcessImage& image, EventSi
   // SYNC after the RPDOs: the drives apply these targets at this SYNC.
   ok = port_->send(make_sync()) && ok;
   // Without our own frames looped back, t_k is the best SYNC time we have.
-  if (!sync_echo_seen_) last_sync_ns_ = t_k;
+  if (!sync_echo_seen_) note_sync(t_k);
   if (master_heartbeat_.due(t_k)) {
     ok = port_->send(make_heartbeat(params_.master_node_id, NmtState::kOperational)) && ok;
   }

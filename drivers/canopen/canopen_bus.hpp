@@ -104,6 +104,11 @@ class CanOpenBus final : public Bus {
   HeartbeatProducer master_heartbeat_;
   rt::Nanos last_sync_ns_ = 0;
   bool sync_echo_seen_ = false;
+  /// The latest SYNC times, oldest first: a late TPDO's stamp belongs to one of them.
+  static constexpr std::size_t kSyncHistory = 4;
+  std::array<rt::Nanos, kSyncHistory> sync_history_{};
+  std::size_t sync_history_count_ = 0;
+  void note_sync(rt::Nanos t) noexcept;
   bool bus_off_ = false;
   bool error_passive_ = false;
   bool degraded_this_cycle_ = false;

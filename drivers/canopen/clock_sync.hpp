@@ -19,6 +19,14 @@ class ClockSyncEstimator {
 
   /// Adds one pair. RT-safe.
   void add(rt::Nanos master_ns, std::uint32_t node_us) noexcept;
+  /// Adds a node stamp whose SYNC is one of the recent `syncs` (master times, oldest first):
+  /// a drive that answers late puts its stamp of SYNC k beside SYNC k+1 on the wire. Once the line
+  /// is fitted, the stamp goes with the SYNC it predicts best; before, with the newest, unless it
+  /// jumps from the previous stamp's offset. A stamp that fits no SYNC within a quarter of their
+  /// spacing is not added but shows as the sync error; kMaxRejects in a row start the fit afresh
+  /// (the node's clock stepped). RT-safe.
+  void add_matched(const rt::Nanos* syncs, std::size_t count, std::uint32_t node_us) noexcept;
+  static constexpr std::size_t kMaxRejects = 16;
   void reset() noexcept;
 
   std::size_t samples() const noexcept { return count_; }
@@ -33,6 +41,9 @@ class ClockSyncEstimator {
 
  private:
   void fit() noexcept;
+  /// The node stamp as ns on the unwrapped node time line.
+  std::int64_t unwrap(std::uint32_t node_us) const noexcept;
+  void push(rt::Nanos master_ns, std::int64_t node_ns) noexcept;
   double predict(double x_s) const noexcept { return intercept_ + slope_ * x_s; }
 
   std::array<double, kWindow> x_{};  ///< master time since origin, s
@@ -47,6 +58,9 @@ class ClockSyncEstimator {
   double offset_at_last_ = 0.0;
   double error_ns_ = 0.0;
   bool fitted_ = false;
+  double last_candidate_y_ = 0.0;  ///< node − master of the previous stamp with the newest SYNC (bootstrap)
+  bool have_candidate_ = false;
+  std::size_t rejects_in_row_ = 0;
 };
 
 }  // namespace motion::drivers::canopen

@@ -121,11 +121,38 @@ bool SocketCanPort::refill() noexcept {
   const int n = ::recvmmsg(fd_, rx_msgs_.data(), kBatch, MSG_DONTWAIT, nullptr);
   rx_next_ = 0;
   rx_count_ = n > 0 ? static_cast<std::size_t>(n) : 0;
+  rx_short_batch_ = rx_count_ > 0 && rx_count_ < kBatch;
   return rx_count_ > 0;
 }
 
+void SocketCanPort::calibrate_offset() noexcept {
+  // The wall-clock read bracketed by two monotonic reads: the offset is good to half the bracket.
+  // Where a system call is slow (user-mode Linux: tens of µs) the bracket varies from read to
+  // read, and every change of the offset would shift the frame times against a node's clock. So
+  // the offset changes only for a tighter bracket, or when the wall clock has moved by more than
+  // kOffsetFollow (a step, or an NTP slew adding up): frame times stay steady to a few µs.
+  const rt::Nanos m1 = rt::monotonic_now();
+  const rt::Nanos real = rt::realtime_now();
+  const rt::Nanos m2 = rt::monotonic_now();
+  const rt::Nanos window = m2 - m1;
+  const rt::Nanos offset = real - (m1 + window / 2);
+  const rt::Nanos change = offset > realtime_offset_ ? offset - realtime_offset_ : realtime_offset_ - offset;
+  if (offset_window_ == 0 || window < offset_window_ || (change > kOffsetFollow && window < kOffsetFollow)) {
+    realtime_offset_ = offset;
+    offset_window_ = window > 0 ? window : 1;
+  }
+}
+
 bool SocketCanPort::receive(CanFrame& frame) noexcept {
-  if (rx_next_ >= rx_count_ && !refill()) return false;
+  if (rx_next_ >= rx_count_) {
+    // A short batch emptied the socket: say "none waiting" once without asking the kernel again,
+    // so that reading a cycle's frames costs one system call. The next call reads afresh.
+    if (rx_short_batch_) {
+      rx_short_batch_ = false;
+      return false;
+    }
+    if (!refill()) return false;
+  }
   const std::size_t i = rx_next_++;
   const can_frame& f = rx_[i];
   msghdr& msg = rx_msgs_[i].msg_hdr;
@@ -148,7 +175,7 @@ bool SocketCanPort::receive(CanFrame& frame) noexcept {
       const rt::Nanos real = static_cast<rt::Nanos>(ts.tv_sec) * rt::kNanosPerSecond + ts.tv_nsec;
       if (offset_taken_real_ == 0 || real - offset_taken_real_ > 100 * rt::kNanosPerMilli ||
           real < offset_taken_real_) {
-        realtime_offset_ = rt::realtime_now() - rt::monotonic_now();
+        calibrate_offset();
         offset_taken_real_ = real;
       }
       frame.rx_ns = real - realtime_offset_;
@@ -160,8 +187,9 @@ bool SocketCanPort::receive(CanFrame& frame) noexcept {
 
 bool SocketCanPort::wait_readable(rt::Nanos timeout_ns) noexcept {
   pollfd p{fd_, POLLIN, 0};
-  const int ms = timeout_ns <= 0 ? 0 : static_cast<int>((timeout_ns + rt::kNanosPerMilli - 1) / rt::kNanosPerMilli);
-  return ::poll(&p, 1, ms) > 0;
+  const rt::Nanos t = timeout_ns <= 0 ? 0 : timeout_ns;
+  const timespec ts{static_cast<time_t>(t / rt::kNanosPerSecond), static_cast<long>(t % rt::kNanosPerSecond)};
+  return ::ppoll(&p, 1, &ts, nullptr) > 0;
 }
 
 }  // namespace motion::drivers::canopen

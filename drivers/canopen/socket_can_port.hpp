@@ -53,10 +53,14 @@ class SocketCanPort final : public CanPort {
   std::array<iovec, kBatch> rx_iov_{};
   std::array<std::array<char, 64>, kBatch> rx_control_{};
   std::size_t rx_count_ = 0, rx_next_ = 0;
+  bool rx_short_batch_ = false;  ///< the last recvmmsg returned fewer than kBatch frames
   // CLOCK_REALTIME − CLOCK_MONOTONIC, refreshed at most every 100 ms of frame time: the kernel
   // stamps frames on REALTIME, the cycle works on MONOTONIC.
   rt::Nanos realtime_offset_ = 0;
   rt::Nanos offset_taken_real_ = 0;
+  rt::Nanos offset_window_ = 0;  ///< the bracket of the kept offset measurement
+  static constexpr rt::Nanos kOffsetFollow = 100 * rt::kNanosPerMicro;
+  void calibrate_offset() noexcept;
 };
 
 }  // namespace motion::drivers::canopen

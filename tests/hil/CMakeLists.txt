@@ -20,13 +20,5 @@ foreach(scenario
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_result.sh ${hil_out} ${scenario})
   set_tests_properties(hil.${scenario} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)
 endforeach()
-# Not yet dependable inside user-mode Linux on these hosts (each failed in some of four runs
-# here, even with a retry in a fresh VM): CSP tracking exceeds its bound when the VM stalls a
-# cycle; the DC sync estimator pairs a late TPDO with the next SYNC after an overrun; the quick-
-# stop and master-killed scenarios trigger on a fixed cycle that a slow VM reaches before the
-# drives are enabled. The behaviours pass on simulated time (canopen_closed_loop_test); here they
-# still run in the VM and are reported by ctest as disabled until they keep their bounds there.
-set_tests_properties(hil.CspTrackingAt1kHz hil.DcSyncEstimateConverges hil.QuickStopAndDisable
-  hil.Row8MasterKilledDrivesStopOnTheirOwn PROPERTIES DISABLED TRUE)
 add_test(NAME hil.vm_finished COMMAND grep -qx finished ${hil_out}/vm_status)
 set_tests_properties(hil.vm_finished PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)

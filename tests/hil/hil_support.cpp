@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 #include <thread>
 
 #include "drivers/canopen/socket_can_port.hpp"
+#include "rt/rt_setup.hpp"
 
 extern char** environ;
 
@@ -101,17 +103,20 @@ std::string bin_dir() {
   return p.substr(0, p.rfind('/'));
 }
 
-std::string test_dir(const std::string& name) {
-  const char* base = std::getenv("HIL_OUT");
-  const std::string dir = std::string(base != nullptr ? base : "/tmp") + "/" + name;
-  ::mkdir(dir.c_str(), 0755);
-  // Old candump logs would be read as this run's.
+void remove_candump_logs(const std::string& dir) {
   if (DIR* d = ::opendir(dir.c_str())) {
     while (dirent* e = ::readdir(d)) {
       if (std::strncmp(e->d_name, "candump-", 8) == 0) ::unlink((dir + "/" + e->d_name).c_str());
     }
     ::closedir(d);
   }
+}
+
+std::string test_dir(const std::string& name) {
+  const char* base = std::getenv("HIL_OUT");
+  const std::string dir = std::string(base != nullptr ? base : "/tmp") + "/" + name;
+  ::mkdir(dir.c_str(), 0755);
+  remove_candump_logs(dir);  // old logs would be read as this run's
   return dir;
 }
 
@@ -153,28 +158,33 @@ bool TestMaster::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes&) noexc
   cycle_now.store(k, std::memory_order_relaxed);
   CycleRecord& r = records_[k];
   r.t_k = timing.t_k;
+  r.wake_late = timing.actual_wake - timing.t_k;
   const std::size_t faults_before = events.size();
   r.status = bus_.receive(timing.t_k, image_, events);
   bool fault_event = false;
   for (std::size_t i = faults_before; i < events.size(); ++i) {
     fault_event = fault_event || events.at(i).severity == rt::Severity::kFault;
   }
-  if (plan_.group_stop_on_fault && (r.status == drivers::BusStatus::kFault || fault_event)) group_stop_ = true;
-  const Goal g = group_stop_ ? Goal::kQuickStop : goal.load(std::memory_order_relaxed);
-  r.group_stop = group_stop_;
+  if (plan_.group_stop_on_fault && (r.status == drivers::BusStatus::kFault || fault_event)) {
+    group_stop_.store(true, std::memory_order_release);
+  }
+  r.group_stop = group_stop_.load(std::memory_order_relaxed);
+  const Goal g = r.group_stop ? Goal::kQuickStop : goal.load(std::memory_order_relaxed);
 
   const std::size_t n = bus_.axis_count();
   bool all_enabled = true;
   for (std::size_t i = 0; i < n; ++i) {
     all_enabled = all_enabled && drivers::cia402::decode_state(image_.feedback[i].statusword) == DriveState::kOperationEnabled;
   }
-  if (all_enabled && enabled_at_ < 0 && g == Goal::kEnabled) {
-    enabled_at_ = static_cast<long>(k);
+  long enabled_at = enabled_at_.load(std::memory_order_relaxed);
+  if (all_enabled && enabled_at < 0 && g == Goal::kEnabled) {
+    enabled_at = static_cast<long>(k);
     t_enabled_ = timing.t_k;
     for (std::size_t i = 0; i < n; ++i) q0_[i] = image_.feedback[i].position_rad;
+    enabled_at_.store(enabled_at, std::memory_order_release);
   }
   // The reference is sampled at t_k, so a skipped cycle (overrun) does not slow the trajectory.
-  const double t = enabled_at_ >= 0 ? rt::to_seconds(timing.t_k - t_enabled_) : 0.0;
+  const double t = enabled_at >= 0 ? rt::to_seconds(timing.t_k - t_enabled_) : 0.0;
   const double w = 2.0 * M_PI * plan_.frequency_hz;
   for (std::size_t i = 0; i < n; ++i) {
     const drivers::AxisFeedback& fb = image_.feedback[i];
@@ -182,12 +192,12 @@ bool TestMaster::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes&) noexc
     const DriveState s = drivers::cia402::decode_state(fb.statusword);
     c.controlword = drivers::cia402::next_controlword(s, g);
     c.mode = plan_.mode;
-    const double ref = enabled_at_ >= 0 ? q0_[i] + plan_.amplitude_rad * (1.0 - std::cos(w * t)) : fb.position_rad;
-    const double ref_v = enabled_at_ >= 0 ? plan_.amplitude_rad * w * std::sin(w * t) : 0.0;
-    const double ref_a = enabled_at_ >= 0 ? plan_.amplitude_rad * w * w * std::cos(w * t) : 0.0;
+    const double ref = enabled_at >= 0 ? q0_[i] + plan_.amplitude_rad * (1.0 - std::cos(w * t)) : fb.position_rad;
+    const double ref_v = enabled_at >= 0 ? plan_.amplitude_rad * w * std::sin(w * t) : 0.0;
+    const double ref_a = enabled_at >= 0 ? plan_.amplitude_rad * w * w * std::cos(w * t) : 0.0;
     c.target_position_rad = s == DriveState::kOperationEnabled ? ref : fb.position_rad;
-    c.target_velocity_rad_s = s == DriveState::kOperationEnabled && enabled_at_ >= 0 ? plan_.velocity_rad_s : 0.0;
-    if (plan_.mode == drivers::OperatingMode::kCyclicSyncTorque && enabled_at_ >= 0 && fb.fresh) {
+    c.target_velocity_rad_s = s == DriveState::kOperationEnabled && enabled_at >= 0 ? plan_.velocity_rad_s : 0.0;
+    if (plan_.mode == drivers::OperatingMode::kCyclicSyncTorque && enabled_at >= 0 && fb.fresh) {
       const double e = ref - fb.position_rad, ed = ref_v - fb.velocity_rad_s;
       const double kp = plan_.wn * plan_.wn, kd = 2.0 * plan_.zeta * plan_.wn;
       c.target_torque_nm = plan_.inertia * (ref_a + kp * e + kd * ed) + plan_.viscous * fb.velocity_rad_s +
@@ -207,31 +217,69 @@ bool TestMaster::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes&) noexc
   // VM, so the RPDOs and SYNC follow the computation at once.
   bus_.transmit(timing.t_k, image_, events);
   ++n_;
-  return !timing.shutdown_requested;
+  const bool more = !timing.shutdown_requested && n_ < stop_at_.load(std::memory_order_relaxed);
+  if (!more) done_.store(true, std::memory_order_release);
+  return more;
 }
 
-void TestMaster::run(std::uint64_t cycles, const std::function<void()>& during) {
+void TestMaster::wait_enabled_for(std::uint64_t cycles) const {
+  while (!done_.load(std::memory_order_acquire) && !group_stop_.load(std::memory_order_acquire)) {
+    const long on = enabled_at();
+    if (on >= 0 && cycle_now.load(std::memory_order_relaxed) >= static_cast<std::uint64_t>(on) + cycles) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::string why = "the loop ended";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (events.at(i).severity != rt::Severity::kFault) continue;
+    why = std::string(rt::event_name(events.at(i).code)) + " on axis " + std::to_string(events.at(i).axis) +
+          " at cycle " + std::to_string(events.at(i).cycle);
+    break;
+  }
+  throw std::runtime_error("the axes were not enabled for " + std::to_string(cycles) + " cycles before the scenario's step (" +
+                           why + "): the VM could not keep the premise");
+}
+
+void TestMaster::wait_cycles(std::uint64_t cycles) const {
+  const std::uint64_t until = cycle_now.load(std::memory_order_relaxed) + cycles;
+  while (!done_.load(std::memory_order_acquire) && cycle_now.load(std::memory_order_relaxed) < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+void TestMaster::stop_after(std::uint64_t cycles) noexcept {
+  stop_at_.store(std::min<std::uint64_t>(cycle_now.load(std::memory_order_relaxed) + 1 + cycles, kMaxCycles),
+                 std::memory_order_relaxed);
+}
+
+void TestMaster::run(std::uint64_t cycles) {
+  stop_at_.store(std::min<std::uint64_t>(cycles, kMaxCycles), std::memory_order_relaxed);
+  run([] {});
+}
+
+void TestMaster::run(const std::function<void()>& script) {
   rt::LoopConfig cfg;
   cfg.period_ns = rt::kNanosPerMilli;
   cfg.shift_ns = 0;
-  cfg.shutdown_after_cycles = cycles;
   cfg.overrun_limit = 0;
   rt::CycleLoop loop(clock_, cfg, *this);
-  std::thread th([&loop] {
-    sched_param sp{};
-    sp.sched_priority = 80;
-    pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // best effort: works as root
+  // As motiond does: memory locked (in user-mode Linux a page fault costs a host round trip),
+  // the loop thread at the highest priority in the VM, its stack prefaulted. Best effort: root.
+  rt::RtSettings rt_settings;
+  rt_settings.priority = 90;
+  rt::prepare_process(rt_settings);
+  std::thread th([&loop, &rt_settings] {
+    rt::prepare_current_thread(rt_settings);
     loop.run();
   });
-  // The thread is joined whatever `during` does: a failed injection must fail the test, not
+  // The thread is joined whatever the script does: a failed injection must fail the test, not
   // terminate the process.
   std::exception_ptr failure;
   try {
-    if (during) during();
+    script();
   } catch (...) {
     failure = std::current_exception();
-    loop.request_stop();
   }
+  if (failure || stop_at_.load(std::memory_order_relaxed) == kMaxCycles) loop.request_stop();
   th.join();
   for (std::size_t i = 0; i < bus_.axis_count(); ++i) {
     const auto& d = bus_.diagnostics(i);
@@ -243,6 +291,19 @@ void TestMaster::run(std::uint64_t cycles, const std::function<void()>& during) 
   std::printf("[ diag ] cycles %zu, overruns %llu, skipped %llu, unknown frames %llu, events %zu\n", n_,
               static_cast<unsigned long long>(st.overruns), static_cast<unsigned long long>(st.skipped_cycles),
               static_cast<unsigned long long>(bus_.unknown_frames()), events.size());
+  const rt::StatsSummary sum = rt::summarize(st);
+  const auto us = [](rt::Nanos ns) { return static_cast<double>(ns) / 1e3; };
+  std::printf("[ diag ] wake p50 %.0f p99 %.0f max %.0f us; compute p50 %.0f p99 %.0f max %.0f us\n",
+              us(sum.wake_p50), us(sum.wake_p99), us(sum.wake_max), us(sum.compute_p50), us(sum.compute_p99),
+              us(sum.compute_max));
+  for (std::size_t k = 0, shown = 0; k < n_ && shown < 20; ++k) {
+    const CycleRecord& r = records_[k];
+    if (k > 0 && (r.t_k - records_[k - 1].t_k > rt::kNanosPerMilli || r.wake_late > 500 * rt::kNanosPerMicro)) {
+      std::printf("[ diag ] cycle %zu: +%.2f ms since the last, woke %.0f us late\n", k,
+                  us(r.t_k - records_[k - 1].t_k) / 1e3, us(r.wake_late));
+      ++shown;
+    }
+  }
   for (std::size_t i = 0; i < events.size() && i < 12; ++i) {
     const auto& e = events.at(i);
     std::printf("[ diag ] event cycle %llu %s axis %d value %g\n", static_cast<unsigned long long>(e.cycle),
@@ -260,6 +321,9 @@ drivers::canopen::CanOpenBusParams bus_params(const std::vector<int>& nodes, dri
   // Generous: on a loaded host the VM's master can stall for hundreds of ms, and a drive that
   // loses the master's heartbeat stops (as it must), which would end the scenario early.
   p.drive_consumer_time_ns = 1000 * rt::kNanosPerMilli;
+  // A VM stall of a few ms starves the drives of whole cycles; 10 missed cycles (not the usual
+  // 3) keeps such a stall from ending a scenario. Row 5 checks the configured N, whatever it is.
+  p.stale_after_cycles = 10;
   for (const int id : nodes) {
     drivers::canopen::CanOpenAxisParams a;
     a.name = "axis" + std::to_string(id);

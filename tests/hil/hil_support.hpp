@@ -43,6 +43,8 @@ std::vector<DumpFrame> read_candump(const std::string& dir);
 std::string bin_dir();
 /// A fresh directory for one test's logs under $HIL_OUT (or /tmp).
 std::string test_dir(const std::string& name);
+/// Removes the candump logs in `dir`.
+void remove_candump_logs(const std::string& dir);
 
 /// Events the bus posts, recorded with the cycle they were raised in. RT-safe recording into a
 /// preallocated array; read after the loop has stopped.
@@ -87,6 +89,7 @@ struct MasterPlan {
 /// The per-cycle record the scenarios check.
 struct CycleRecord {
   rt::Nanos t_k = 0;
+  rt::Nanos wake_late = 0;  ///< actual wake − t_k (ns)
   drivers::BusStatus status = drivers::BusStatus::kOk;
   bool group_stop = false;
   std::array<double, drivers::kMaxAxes> q{}, ref{}, v{};
@@ -102,9 +105,23 @@ class TestMaster final : public rt::CycleTask {
   static constexpr std::size_t kMaxCycles = 20000;
   TestMaster(drivers::canopen::CanOpenBus& bus, const MasterPlan& plan);
 
-  /// Runs `cycles` cycles at 1 kHz on a SCHED_FIFO thread; `during` runs meanwhile on the caller.
-  void run(std::uint64_t cycles, const std::function<void()>& during = {});
+  /// Runs the loop at 1 kHz on a SCHED_FIFO thread while `script` runs on the caller. Scripts
+  /// pace themselves with the waits below, so a scenario's steps follow the master's cycles, not
+  /// the wall clock of a slow VM, and end the run with stop_after(); without it the loop stops
+  /// when the script returns (at the latest after kMaxCycles).
+  void run(const std::function<void()>& script);
+  /// Runs exactly `cycles` cycles.
+  void run(std::uint64_t cycles);
   bool run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phases) noexcept override;
+
+  /// Blocks until every axis has been Operation Enabled for `cycles` cycles. Throws, naming the
+  /// first fault event, when a group stop or the end of the loop comes first: the scenario's
+  /// premise is gone, and it fails at once rather than at kMaxCycles.
+  void wait_enabled_for(std::uint64_t cycles) const;
+  /// Blocks until `cycles` more cycles have run (or the loop ended).
+  void wait_cycles(std::uint64_t cycles) const;
+  /// The loop runs exactly `cycles` more cycles, counted by the loop itself.
+  void stop_after(std::uint64_t cycles) noexcept;
 
   std::atomic<drivers::cia402::Goal> goal;
   EventLog events;
@@ -113,6 +130,8 @@ class TestMaster final : public rt::CycleTask {
   /// First cycle where `pred` holds for the record, or −1.
   long first_cycle(const std::function<bool(const CycleRecord&)>& pred) const;
   std::atomic<std::uint64_t> cycle_now{0};
+  /// First cycle with every axis enabled, or −1.
+  long enabled_at() const noexcept { return enabled_at_.load(std::memory_order_acquire); }
 
  private:
   drivers::canopen::CanOpenBus& bus_;
@@ -121,8 +140,10 @@ class TestMaster final : public rt::CycleTask {
   drivers::ProcessImage image_{};
   std::vector<CycleRecord> records_;
   std::size_t n_ = 0;
-  bool group_stop_ = false;
-  long enabled_at_ = -1;
+  std::atomic<bool> group_stop_{false};
+  std::atomic<long> enabled_at_{-1};
+  std::atomic<bool> done_{false};
+  std::atomic<std::uint64_t> stop_at_{kMaxCycles};
   rt::Nanos t_enabled_ = 0;
   std::array<double, drivers::kMaxAxes> q0_{};
   std::array<double, drivers::kMaxAxes> prev_ref_{};

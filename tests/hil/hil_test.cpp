@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,8 +62,25 @@ class Hil : public ::testing::Test {
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = test_dir(std::string(info->test_suite_name()) + "." + info->name());
+    // Priorities inside the VM, which has one CPU: the master's loop 90, the drives 80 (they
+    // answer within the cycle), candump 70 (it stamps in the kernel, so it may read late but must
+    // not starve), this thread 60 (fault injection must get through while the others run).
+    sched_param sp{};
+    sp.sched_priority = 60;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // best effort: root in the VM
+    capture(kScenarioFrames);
+  }
+  // The frames the scenarios read back: NMT, SYNC and EMCY, axis 0's RPDO, SDO, heartbeats and
+  // error frames. The kernel filters the rest (TPDOs, the other RPDOs) out of candump's socket:
+  // inside user-mode Linux each system call costs tens of µs, and candump spends two per frame.
+  static constexpr const char* kScenarioFrames = "000:7FF,080:780,201:7FF,580:780,600:780,700:780,#FFFFFFFF";
+  // (Re)starts candump with `filters`; returns once its socket is bound.
+  void capture(const std::string& filters) {
+    if (candump_) candump_->kill(SIGTERM);
+    candump_.reset();
+    remove_candump_logs(dir_);
     candump_ = std::make_unique<Process>(std::vector<std::string>{
-        "sh", "-c", "cd " + dir_ + " && exec chrt -f 90 candump -l vcan0,0:0,#FFFFFFFF"});  // the analyser must not miss frames
+        "sh", "-c", "cd " + dir_ + " && exec chrt -f 70 candump -l vcan0," + filters});
     // candump creates its log file once its socket is bound: from then on nothing is missed.
     const auto deadline = std::chrono::steady_clock::now() + 5s;
     while (!has_candump_file(dir_) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
@@ -74,7 +93,7 @@ class Hil : public ::testing::Test {
     if (candump_) candump_->kill(SIGTERM);
   }
   void sim(const std::vector<int>& nodes, std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv = {"chrt", "-f", "85", bin_dir() + "/motion-drive-sim", "--interface", "vcan0"};
+    std::vector<std::string> argv = {"chrt", "-f", "80", bin_dir() + "/motion-drive-sim", "--interface", "vcan0"};
     for (const int n : nodes) {
       argv.push_back("--node-id");
       argv.push_back(std::to_string(n));
@@ -114,11 +133,13 @@ class Hil : public ::testing::Test {
     drivers::canopen::SdoChannel sdo(side, rt::kNanosPerSecond);  // a loaded VM answers late
     return sdo.read_u32(static_cast<std::uint8_t>(node), index, sub);
   }
-  // Runs the master until `cycles`; calls `at` once the master reaches cycle `when`.
-  static void run_with(TestMaster& m, std::uint64_t cycles, std::uint64_t when, const std::function<void()>& at) {
-    m.run(cycles, [&] {
-      while (m.cycle_now.load() < when) std::this_thread::sleep_for(1ms);
-      if (at) at();
+  // Runs the master; once every axis has been enabled for `settle` cycles calls `at`, then runs
+  // `tail` more cycles.
+  static void run_with(TestMaster& m, std::uint64_t settle, std::uint64_t tail, const std::function<void()>& at) {
+    m.run([&] {
+      m.wait_enabled_for(settle);
+      at();
+      m.stop_after(tail);
     });
   }
   std::vector<DumpFrame> dump() {
@@ -187,18 +208,36 @@ TEST_F(Hil, EnableAll) {
 
 // The drive samples its position at SYNC k before it starts on the target of that SYNC, so
 // q(k+1) trails ref(k) by one target step |ref(k) − ref(k−1)| (which grows when the VM delays a
-// cycle). Returns the largest error beyond that step after the enable transient: the drive's
-// own loop error.
-double max_tracking_error(const TestMaster& m, std::size_t axes, long from) {
+// cycle). The largest error beyond that step after the enable transient is the drive's own loop
+// error. The VM is not a real-time system: when the host stalls it for whole periods, the loop
+// skips them (the reference is sampled at t_k) and the drive needs a few cycles to catch up with
+// the larger step. Cycles within kSettle of a skipped period are therefore not judged; they are
+// counted, and the caller bounds how many there may be.
+struct Tracking {
   double worst = 0.0;
+  std::size_t judged = 0, after_stall = 0;
+};
+Tracking max_tracking_error(const TestMaster& m, std::size_t axes, long from) {
+  constexpr long kSettle = 20;
+  Tracking t;
+  long last_skip = -kSettle - 1;
   for (std::size_t k = static_cast<std::size_t>(from); k + 1 < m.cycles_run(); ++k) {
+    const auto& r = m.records();
+    if (r[k + 1].t_k - r[k].t_k > rt::kNanosPerMilli || r[k].t_k - r[k - 1].t_k > rt::kNanosPerMilli) {
+      last_skip = static_cast<long>(k);
+    }
+    if (static_cast<long>(k) - last_skip <= kSettle) {
+      ++t.after_stall;
+      continue;
+    }
+    ++t.judged;
     for (std::size_t i = 0; i < axes; ++i) {
-      if (!m.records()[k + 1].fresh[i]) continue;
-      const double step = std::abs(m.records()[k].ref[i] - m.records()[k - 1].ref[i]);
-      worst = std::max(worst, std::abs(m.records()[k + 1].q[i] - m.records()[k].ref[i]) - step);
+      if (!r[k + 1].fresh[i]) continue;
+      const double step = std::abs(r[k].ref[i] - r[k - 1].ref[i]);
+      t.worst = std::max(t.worst, std::abs(r[k + 1].q[i] - r[k].ref[i]) - step);
     }
   }
-  return worst;
+  return t;
 }
 
 TEST_F(Hil, CspTrackingAt1kHz) {
@@ -213,9 +252,11 @@ TEST_F(Hil, CspTrackingAt1kHz) {
   m.run(600);
   const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, 0);
-  const double err = max_tracking_error(m, 2, on + 5);
-  std::printf("[ figure ] CSP max following error beyond one target step %.5f rad\n", err);
-  EXPECT_LT(err, 0.01);
+  const Tracking t = max_tracking_error(m, 2, on + 5);
+  std::printf("[ figure ] CSP max following error beyond one target step %.5f rad (%zu cycles judged, %zu after a VM stall)\n",
+              t.worst, t.judged, t.after_stall);
+  EXPECT_LT(t.worst, 0.01);
+  EXPECT_GT(t.judged, 3 * t.after_stall) << "the VM stalled too often to judge the tracking";
   double excursion = 0.0;
   for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
     excursion = std::max(excursion, std::abs(m.records()[k].q[0] - m.records()[static_cast<std::size_t>(on)].q[0]));
@@ -236,9 +277,11 @@ TEST_F(Hil, CstComputedTorqueTracking) {
   m.run(600);
   const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, 0);
-  const double err = max_tracking_error(m, 2, on + 50);
-  std::printf("[ figure ] CST computed-torque max tracking error beyond one target step %.5f rad\n", err);
-  EXPECT_LT(err, 0.05);
+  const Tracking t = max_tracking_error(m, 2, on + 50);
+  std::printf("[ figure ] CST computed-torque max tracking error beyond one target step %.5f rad (%zu cycles judged, %zu after a VM stall)\n",
+              t.worst, t.judged, t.after_stall);
+  EXPECT_LT(t.worst, 0.05);
+  EXPECT_GT(t.judged, 3 * t.after_stall) << "the VM stalled too often to judge the tracking";
   double excursion = 0.0;
   for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
     excursion = std::max(excursion, std::abs(m.records()[k].q[1] - m.records()[static_cast<std::size_t>(on)].q[1]));
@@ -255,7 +298,7 @@ TEST_F(Hil, QuickStopAndDisable) {
   plan.velocity_rad_s = 2.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 500, 250, [&] { m.goal = Goal::kQuickStop; });
+  run_with(m, 240, 250, [&] { m.goal = Goal::kQuickStop; });
   const long qs = m.first_cycle([](const CycleRecord& r) { return r.cw[0] == 0x0002; });
   ASSERT_GE(qs, 0);
   const auto& r = m.records();
@@ -320,8 +363,7 @@ void check_drive_fault(TestMaster& m, const std::vector<DumpFrame>& d, bool with
 }
 
 TEST_F(Hil, Row1DriveFaultWithEmcy) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
@@ -329,13 +371,12 @@ TEST_F(Hil, Row1DriveFaultWithEmcy) {
   plan.velocity_rad_s = 1.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 500, 250, [] { inject(2, 0x2000, 1, 1); });
+  run_with(m, 240, 250, [] { inject(2, 0x2000, 1, 1); });
   check_drive_fault(m, dump(), true);
 }
 
 TEST_F(Hil, Row2FaultBitWithoutEmcy) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
@@ -343,13 +384,12 @@ TEST_F(Hil, Row2FaultBitWithoutEmcy) {
   plan.velocity_rad_s = 1.0;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 500, 250, [] { inject(2, 0x2000, 2, 1); });
+  run_with(m, 240, 250, [] { inject(2, 0x2000, 2, 1); });
   check_drive_fault(m, dump(), false);
 }
 
 TEST_F(Hil, Row3HeartbeatLost) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
@@ -357,7 +397,7 @@ TEST_F(Hil, Row3HeartbeatLost) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 600, 200, [] { inject(2, 0x2001, 1, 1); });
+  run_with(m, 190, 400, [] { inject(2, 0x2001, 1, 1); });
   const auto* e = m.events.first(rt::EventCode::kHeartbeatLost, 1);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->value, 0x8130);
@@ -393,6 +433,7 @@ TEST_F(Hil, Row3HeartbeatLost) {
 }
 
 TEST_F(Hil, Row4NodeNeverBoots) {
+  capture("0:0,#FFFFFFFF");  // every frame: the scenario asserts that none but boot traffic is sent
   sim({1});
   sim({3}, {"--silent"});
   ready();
@@ -420,8 +461,7 @@ TEST_F(Hil, Row4NodeNeverBoots) {
 }
 
 TEST_F(Hil, Row5FeedbackStale) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
@@ -429,25 +469,32 @@ TEST_F(Hil, Row5FeedbackStale) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  run_with(m, 500, 200, [] { inject(1, 0x2002, 20, 2); });  // 20 SYNCs without TPDOs
+  std::uint64_t injected_at = 0;
+  run_with(m, 190, 300, [&] {
+    injected_at = m.cycle_now.load();
+    inject(1, 0x2002, 40, 2);  // 40 SYNCs without TPDOs
+  });
   const auto* e = m.events.first(rt::EventCode::kFeedbackStale, 0);
   ASSERT_NE(e, nullptr);
-  const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]); });
-  ASSERT_GE(on, 0);
-  const long first_missing = m.first_cycle([&](const CycleRecord& r) { return &r > &m.records()[static_cast<std::size_t>(on)] && !r.fresh[0]; });
-  ASSERT_GT(first_missing, on);
-  // Stale after the configured N cycles without fresh data: N = 3 → the third missing cycle.
-  EXPECT_EQ(static_cast<long>(e->cycle), first_missing + static_cast<long>(p.stale_after_cycles) - 1);
+  const long n = static_cast<long>(p.stale_after_cycles);
+  const long at = static_cast<long>(e->cycle);
+  EXPECT_GE(e->cycle, injected_at);
+  ASSERT_GT(at, n);
+  // Stale after the configured N cycles without fresh data: the N cycles up to the event had
+  // none, the one before them had.
+  EXPECT_TRUE(m.records()[static_cast<std::size_t>(at - n)].fresh[0]);
+  for (long k = at - n + 1; k <= at; ++k) EXPECT_FALSE(m.records()[static_cast<std::size_t>(k)].fresh[0]) << k;
   const long stop = m.first_cycle([](const CycleRecord& r) { return r.cw[1] == 0x0002; });
-  EXPECT_LE(stop - static_cast<long>(e->cycle), 1);
-  // Never fresh again once stale, although the TPDOs come back after 20 cycles.
-  for (std::size_t k = static_cast<std::size_t>(first_missing); k < m.cycles_run(); ++k) EXPECT_FALSE(m.records()[k].fresh[0]);
-  EXPECT_GT(b->diagnostics(0).tpdos, static_cast<std::uint64_t>(first_missing) + 20) << "the TPDOs did come back";
+  EXPECT_LE(stop - at, 1);
+  EXPECT_GE(stop - at, 0);
+  // Never fresh again once stale, although the TPDOs come back after 40 cycles: more arrived
+  // than the two per SYNC up to the event could account for.
+  for (std::size_t k = e->cycle; k < m.cycles_run(); ++k) EXPECT_FALSE(m.records()[k].fresh[0]) << k;
+  EXPECT_GT(b->diagnostics(0).tpdos, 2 * (e->cycle + 1)) << "the TPDOs did come back";
 }
 
 TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
@@ -455,14 +502,17 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(700, [&] {
-    while (m.cycle_now.load() < 150) std::this_thread::sleep_for(1ms);
+  std::uint64_t short_from = 0;
+  m.run([&] {
+    m.wait_enabled_for(140);
     inject(2, 0x2007, 200, 1);  // 200 random frames
-    while (m.cycle_now.load() < 400) std::this_thread::sleep_for(1ms);
+    m.wait_cycles(250);
+    short_from = m.cycle_now.load();
     inject(1, 0x2003, static_cast<std::uint8_t>(-1), 1);  // TPDOs one byte short
     inject(2, 0x2003, 1, 1);                              // TPDOs one byte long
+    m.stop_after(300);
   });
-  EXPECT_GE(m.cycles_run(), 700u) << "the cycle survived";
+  EXPECT_GE(m.cycles_run(), short_from + 300) << "the cycle survived";
   // Random frames that hit a node's identifiers with a wrong length count as that node's bad
   // frames (node 2's own burst may fault axis 1 already); node 1 is only hit by the short TPDOs.
   EXPECT_GE(b->unknown_frames(), 150u) << "random frames are dropped and counted";
@@ -470,7 +520,7 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   const auto* first1 = m.events.first(rt::EventCode::kFrameError, 1);
   ASSERT_NE(first0, nullptr);
   ASSERT_NE(first1, nullptr);
-  EXPECT_GE(first0->cycle, 400u);
+  EXPECT_GE(first0->cycle, short_from);
   for (int axis : {0, 1}) {
     const auto* e = m.events.first(rt::EventCode::kFrameError, axis);
     ASSERT_NE(e, nullptr) << axis;
@@ -486,19 +536,19 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
 }
 
 TEST_F(Hil, Row7ErrorPassiveAndBusOff) {
-  sim({1});
-  sim({2});
+  sim({1, 2});
   ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncVelocity;
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
-  m.run(700, [&] {
-    while (m.cycle_now.load() < 200) std::this_thread::sleep_for(1ms);
+  m.run([&] {
+    m.wait_enabled_for(190);
     inject(2, 0x2006, 1, 1);  // error passive
-    while (m.cycle_now.load() < 400) std::this_thread::sleep_for(1ms);
+    m.wait_cycles(200);
     inject(2, 0x2006, 2, 1);  // bus-off
+    m.stop_after(300);
   });
   const auto* passive = m.events.first(rt::EventCode::kBusErrorPassive);
   ASSERT_NE(passive, nullptr);

@@ -20,10 +20,15 @@ if [ -z "$uml" ]; then
   echo "run_hil: user-mode-linux (linux.uml) is not installed" >&2
   exit 1
 fi
+# The VM stands for a real-time controller box: a higher CFS weight on the host (when allowed)
+# keeps other host load from stalling it for tens of ms. Not SCHED_FIFO: a VM that is busy all
+# the time would then run into the host's RT throttling (a 50 ms stop every second).
+rt_host=""
+nice -n -10 true 2>/dev/null && rt_host="nice -n -10"
 run_vm() {  # run_vm <output dir> <gtest filter>
   rm -rf "$1"
   mkdir -p "$1"
-  timeout --kill-after=5 "$timeout_s" "$uml" mem=768M root=/dev/root rootfstype=hostfs rootflags=/ rw \
+  timeout --kill-after=5 "$timeout_s" $rt_host "$uml" mem=768M root=/dev/root rootfstype=hostfs rootflags=/ rw \
     init="$here/vm_init.sh" hil_bin="$bin" hil_out="$1" hil_filter="$2" \
     con=null con0=fd:0,fd:1 < /dev/null > "$1/console.log" 2>&1
 }

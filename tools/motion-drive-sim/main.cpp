@@ -8,6 +8,7 @@
 
 #include "drivers/canopen/socket_can_port.hpp"
 #include "rt/clock.hpp"
+#include "rt/rt_setup.hpp"
 #include "tools/motion-drive-sim/drive_node.hpp"
 
 namespace {
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the garbage-frame generator");
   CLI11_PARSE(app, argc, argv);
 
+  // A drive answers within its cycle: no page may fault once it runs (best effort, as root).
+  const rt::RtReport rt_report = rt::prepare_process(rt::RtSettings{});
+  if (!rt_report.all_ok()) std::fprintf(stderr, "motion-drive-sim: %s\n", rt_report.failures().c_str());
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   try {
@@ -57,16 +61,18 @@ int main(int argc, char** argv) {
     drivers::canopen::CanFrame f;
     rt::Nanos now = rt::monotonic_now();
     rt::Nanos next_tick = now;
+    // The 1 ms tick (plant, heartbeat, consumer check) rides on the wake-up a SYNC causes when
+    // one comes within half a tick of it, so a cycle costs the node one wake-up, not two: wake-ups
+    // and system calls are what a cycle costs inside user-mode Linux.
+    constexpr rt::Nanos kTickSlack = rt::kNanosPerMilli / 2;
     while (g_stop == 0) {
-      port.wait_readable(next_tick - now);
-      // One clock read per wake-up and one sendmmsg for everything the nodes answer: system
-      // calls are what a cycle costs inside user-mode Linux.
+      port.wait_readable(next_tick + kTickSlack - now);
       now = rt::monotonic_now();
       port.begin_batch();
       while (port.receive(f)) {
         for (auto& n : nodes) n->on_frame(f, now, port);
       }
-      if (now >= next_tick) {
+      if (now >= next_tick - kTickSlack) {
         for (auto& n : nodes) n->tick(now, port);
         next_tick = now + rt::kNanosPerMilli;
       }
