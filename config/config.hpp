@@ -85,6 +85,8 @@ struct BusConfig {
   double master_heartbeat_ms = 10;    ///< backend canopen: the master's heartbeat period
   double drive_consumer_time_ms = 100;  ///< backend canopen: each drive's 1016h for the master
   double boot_timeout_ms = 3000;      ///< backend canopen: boot-up deadline
+  int stale_after_cycles = 3;         ///< backend canopen: cycles without all TPDOs → feedback stale
+  int frame_error_limit = 3;          ///< backend canopen: malformed frames in a row per node → fault
   int substeps = 10;                  ///< RK4 steps per cycle
   std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order

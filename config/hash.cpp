@@ -118,6 +118,8 @@ std::string canonical_text(const Config& c) {
     k.put(p + "master_heartbeat_ms", b.master_heartbeat_ms);
     k.put(p + "drive_consumer_time_ms", b.drive_consumer_time_ms);
     k.put(p + "boot_timeout_ms", b.boot_timeout_ms);
+    k.put(p + "stale_after_cycles", b.stale_after_cycles);
+    k.put(p + "frame_error_limit", b.frame_error_limit);
     k.put_names(p + "axes", b.axes);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));

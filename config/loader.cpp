@@ -82,13 +82,16 @@ YAML::Node parse_document(std::string_view yaml, const std::string& source_name)
 
 }  // namespace
 
-Config load_string(std::string_view yaml, const std::string& source_name) {
+Config load_string(std::string_view yaml, const std::string& source_name, const std::vector<ExtraCheck>& extra) {
   const YAML::Node root = parse_document(yaml, source_name);
   Diagnostics diag(source_name);
   Config config;
   try {
     config = read_config(root, diag);
     cross_check(config, diag);  // quiet about values read_config already reported
+    for (std::size_t i = 0; i < extra.size() && diag.ok(); ++i) {
+      for (Finding& f : extra[i](config)) diag.error(diag.where(f.key), f.key, std::move(f.reason));
+    }
   } catch (const YAML::Exception& e) {
     // yaml-cpp may still refuse a node it parsed; keep its place and whatever came before.
     diag.error(location_of(e.mark), "", "YAML error: " + e.msg);
@@ -97,7 +100,7 @@ Config load_string(std::string_view yaml, const std::string& source_name) {
   return config;
 }
 
-Config load_file(const std::string& path) {
+Config load_file(const std::string& path, const std::vector<ExtraCheck>& extra) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigException({ConfigError{path, 0, 0, "", "cannot read: it is a directory"}});
@@ -113,11 +116,11 @@ Config load_file(const std::string& path) {
   if (in.bad()) {
     throw ConfigException({ConfigError{path, 0, 0, "", "cannot read: I/O error"}});
   }
-  return load_string(text.str(), path);
+  return load_string(text.str(), path, extra);
 }
 
-Config load_embedded_default() {
-  return load_string(embedded_default_yaml(), std::string(kEmbeddedSourceName));
+Config load_embedded_default(const std::vector<ExtraCheck>& extra) {
+  return load_string(embedded_default_yaml(), std::string(kEmbeddedSourceName), extra);
 }
 
 }  // namespace motion::config

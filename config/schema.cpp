@@ -146,6 +146,8 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("master_heartbeat_ms", b.master_heartbeat_ms, positive());
   m.optional("drive_consumer_time_ms", b.drive_consumer_time_ms, positive());
   m.optional("boot_timeout_ms", b.boot_timeout_ms, positive());
+  m.optional("stale_after_cycles", b.stale_after_cycles, in_range(1, 1000));
+  m.optional("frame_error_limit", b.frame_error_limit, in_range(1, 1000));
   m.required("axes", b.axes, min_items<std::string>(1));
 }
 

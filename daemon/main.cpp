@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "config/loader.hpp"
+#include "daemon/config_checks.hpp"
 #include "daemon/runtime.hpp"
 
 namespace {
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   }
   if (!check_file.empty()) {
     try {
-      motion::config::load_file(check_file);
+      motion::config::load_file(check_file, motion::daemon::config_checks());
       std::cout << check_file << ": valid\n";
       return 0;
     } catch (const motion::config::ConfigException& e) {
@@ -66,7 +67,9 @@ int main(int argc, char** argv) {
 
   motion::config::Config config;
   try {
-    config = config_file.empty() ? motion::config::load_embedded_default() : motion::config::load_file(config_file);
+    const auto checks = motion::daemon::config_checks();
+    config = config_file.empty() ? motion::config::load_embedded_default(checks)
+                                 : motion::config::load_file(config_file, checks);
   } catch (const motion::config::ConfigException& e) {
     return print_errors(e);
   }

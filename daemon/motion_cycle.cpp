@@ -27,7 +27,7 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
     events_.post(rt::Severity::kWarning, rt::EventCode::kOverrun, -1, timing.consecutive_overruns);
   }
 
-  const rt::Nanos t0 = rt::monotonic_now();
+  const rt::Nanos t0 = timing.work_start;
   bool bus_fault = false;
   bool buses_ok = true;
   for (std::size_t i = 0; i < buses_.size(); ++i) {

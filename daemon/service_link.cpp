@@ -9,6 +9,7 @@
 #include "config/hash.hpp"
 #include "config/loader.hpp"
 #include "daemon/assembly.hpp"
+#include "daemon/config_checks.hpp"
 #include "rt/clock.hpp"
 
 namespace motion::daemon {
@@ -96,7 +97,7 @@ void ServiceLink::reload() {
     return;
   }
   try {
-    config::Config fresh = config::load_file(config_.source);
+    config::Config fresh = config::load_file(config_.source, config_checks());
     // Only the settings that are safe while running are applied; anything else waits for a restart.
     config::Config unsafe_view = fresh;
     unsafe_view.log = config_.log;

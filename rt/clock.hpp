@@ -15,6 +15,9 @@ class Clock {
   virtual Nanos now() noexcept = 0;
   /// Block until `deadline` (absolute). Returns at once if it has passed. RT-safe.
   virtual void sleep_until(Nanos deadline) noexcept = 0;
+  /// True when now() is CLOCK_MONOTONIC itself, so one reading serves both the deadline and
+  /// the measurement of work (a clock read is a system call on some platforms, e.g. UML).
+  virtual bool is_monotonic() const noexcept { return false; }
 };
 
 /// CLOCK_MONOTONIC with clock_nanosleep(TIMER_ABSTIME), retried on EINTR.
@@ -22,6 +25,7 @@ class MonotonicClock final : public Clock {
  public:
   Nanos now() noexcept override;
   void sleep_until(Nanos deadline) noexcept override;
+  bool is_monotonic() const noexcept override { return true; }
 };
 
 /// Simulated time that runs as fast as the CPU allows: sleeping jumps to the deadline.

@@ -22,7 +22,8 @@ void CycleLoop::run() noexcept {
     timing.planned_wake = timing.t_k - config_.shift_ns;
     clock_.sleep_until(timing.planned_wake);
     timing.actual_wake = clock_.now();
-    const Nanos work_start = monotonic_now();
+    const Nanos work_start = clock_.is_monotonic() ? timing.actual_wake : monotonic_now();
+    timing.work_start = work_start;
 
     timing.consecutive_overruns = consecutive;
     timing.overrun_limit_reached = consecutive >= config_.overrun_limit && config_.overrun_limit > 0;
@@ -38,7 +39,7 @@ void CycleLoop::run() noexcept {
     const bool keep_going = task_.run_cycle(timing, phases);
 
     const Nanos work_end = monotonic_now();
-    const Nanos end = clock_.now();
+    const Nanos end = clock_.is_monotonic() ? work_end : clock_.now();
     stats_.wake_latency.record(timing.actual_wake - timing.planned_wake);
     stats_.compute.record(work_end - work_start);
     for (std::size_t i = 0; i < kPhaseCount; ++i) {

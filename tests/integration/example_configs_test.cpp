@@ -10,6 +10,7 @@
 
 #include "config/loader.hpp"
 #include "daemon/assembly.hpp"
+#include "daemon/config_checks.hpp"
 #include "rt/clock.hpp"
 
 namespace motion {
@@ -79,7 +80,7 @@ namespace {
 TEST(CanExampleConfig, IsValid) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(MOTION_EXAMPLES_DIR) + "/can")) {
     if (entry.path().extension() != ".yaml") continue;
-    const config::Config cfg = config::load_file(entry.path().string());
+    const config::Config cfg = config::load_file(entry.path().string(), daemon::config_checks());
     EXPECT_EQ(cfg.buses.front().backend, "canopen") << entry.path();
   }
 }

@@ -1,12 +1,14 @@
-# Three CiA 402 servo drives on one CANopen bus at 1 kHz (SYNC every cycle): two in cyclic
+# Three CiA 402 servo drives on one CANopen bus at 500 Hz (SYNC every cycle): two in cyclic
 # synchronous torque (the law's torque goes to the drive), one in cyclic synchronous position
-# (the drive closes its own loop on the reference). Try it on vcan with simulated drives:
+# (the drive closes its own loop on the reference). At 1 kHz these three standard mappings would
+# need 107 % of 1 Mbit/s; the config check refuses that and says that two axes fit.
+# Try it on vcan with simulated drives:
 #   build/bin/motion-drive-sim --interface vcan0 --node-id 1 --node-id 2 --node-id 3 &
 #   build/bin/motiond --config config/examples/can/three_drives.yaml
 # (vcan needs a kernel with CAN; tests/hil/run_hil.sh shows how under user-mode Linux).
 clock: real
 rt:
-  period_us: 1000
+  period_us: 2000
   shift_us: 300
 axes:
   - name: x

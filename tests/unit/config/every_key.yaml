@@ -82,6 +82,8 @@ buses:
     master_heartbeat_ms: 20
     drive_consumer_time_ms: 150
     boot_timeout_ms: 2000
+    stale_after_cycles: 5
+    frame_error_limit: 7
     axes: [hip, knee]
 groups:
   - name: leg

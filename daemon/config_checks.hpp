@@ -1,0 +1,13 @@
+#pragma once
+
+#include <vector>
+
+#include "config/loader.hpp"
+
+namespace motion::daemon {
+
+/// The checks the daemon adds to the config loader's own: the ones that need the drivers' rules
+/// (CANopen mappings and bus load). Every load of a config for motiond passes these.
+std::vector<config::ExtraCheck> config_checks();
+
+}  // namespace motion::daemon
