@@ -69,6 +69,7 @@ struct AxisConfig {
   double velocity_fault_rad_s = 0.0;        ///< |v| above this → axis fault; default 1.5 × velocity limit
   double drive_rated_torque_nm = 0.0;       ///< the drive's rating; default torque_limit_nm
   double encoder_counts_per_rev = 131072.0;
+  double inertia_kgm2 = 0.0;                ///< motor + load at the shaft; 0 = not given (CAN groups' model)
   double initial_position_rad = 0.0;        ///< simulated plant's start
   FrictionConfig friction;                  ///< simulated plant's true friction
   CanDriveConfig can;                       ///< the drive, when the axis is on a CANopen bus

@@ -78,6 +78,7 @@ std::string canonical_text(const Config& c) {
     k.put(p + "velocity_fault_rad_s", a.velocity_fault_rad_s);
     k.put(p + "drive_rated_torque_nm", a.drive_rated_torque_nm);
     k.put(p + "encoder_counts_per_rev", a.encoder_counts_per_rev);
+    k.put(p + "inertia_kgm2", a.inertia_kgm2);
     k.put(p + "initial_position_rad", a.initial_position_rad);
     k.put(p + "can.node_id", a.can.node_id);
     k.put_string(p + "can.mode", a.can.mode);

@@ -111,6 +111,7 @@ void read_axis(MapReader& m, AxisConfig& a) {
     a.drive_rated_torque_nm = a.torque_limit_nm;
   }
   m.optional("encoder_counts_per_rev", a.encoder_counts_per_rev, positive());
+  m.optional("inertia_kgm2", a.inertia_kgm2, positive());
   const bool have_initial = m.optional("initial_position_rad", a.initial_position_rad);
   m.map("friction", Need::kOptional, [&a](MapReader& f) { read_friction(f, a.friction); });
   m.map("can", Need::kOptional, [&a](MapReader& c) { read_can_drive(c, a.can); });

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/models/independent_axes.hpp"
 #include "daemon/canopen_factory.hpp"
 #include "daemon/law_factory.hpp"
 #include "daemon/plant_factory.hpp"
@@ -45,13 +46,20 @@ std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::Bu
   return std::make_unique<drivers::SimBus>(p, make_plant(c, b, friction));
 }
 
-/// The law's model of the machine: the plant's model family of the bus the group's first axis is on.
+/// The law's model of the machine. On a simulated bus: the plant's model family (it covers the
+/// whole chain, so the group must be the bus's axes). On a CANopen bus: the robot the bus names
+/// (`plant: chain`), else independent axes when every axis of the group gives its inertia.
 std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
   for (const auto& b : c.buses) {
-    if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) != b.axes.end()) {
-      if (b.axes != g.axes || b.backend != "sim") return nullptr;  // a model covers a whole simulated chain only
-      return make_model(c, b);
+    if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) == b.axes.end()) continue;
+    if (b.backend == "sim" || b.plant == "chain") return b.axes == g.axes ? make_model(c, b) : nullptr;
+    std::vector<double> inertia;
+    for (const auto& name : g.axes) {
+      const auto a = std::find_if(c.axes.begin(), c.axes.end(), [&](const auto& x) { return x.name == name; });
+      if (a == c.axes.end() || a->inertia_kgm2 <= 0.0) return nullptr;
+      inertia.push_back(a->inertia_kgm2);
     }
+    return std::make_unique<control::IndependentAxes>(inertia);
   }
   return nullptr;
 }
@@ -87,6 +95,11 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       l.velocity_fault_rad_s = a.velocity_fault_rad_s;
       if (a.can.node_id != 0 && a.can.mode == "csp") gp.modes[i] = drivers::OperatingMode::kCyclicSyncPosition;
       if (a.can.node_id != 0 && a.can.mode == "csv") gp.modes[i] = drivers::OperatingMode::kCyclicSyncVelocity;
+      // The group holds its axes to the same staleness rule as their bus (FAULTS row 5).
+      for (const auto& b : c.buses) {
+        if (std::find(b.axes.begin(), b.axes.end(), a.name) == b.axes.end()) continue;
+        gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));
+      }
     }
     if (c.program.enabled && c.program.group == g.name) {
       ProgramParams& p = gp.program;

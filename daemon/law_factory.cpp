@@ -62,7 +62,8 @@ LawBundle make_law(const config::Config& c, const config::GroupConfig& g, std::u
   const auto need_model = [&]() -> control::DynamicsModel& {
     if (!b.model) {
       throw std::runtime_error("group '" + g.name + "': law '" + g.law +
-                               "' needs a model: its axes must be exactly one simulated bus's axes, in order");
+                               "' needs a model: its axes must be exactly one simulated bus's axes, in order, or on a "
+                               "CANopen bus the axes of a bus with a robot (plant: chain), or each give inertia_kgm2");
     }
     return *b.model;
   };

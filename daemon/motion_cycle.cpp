@@ -74,7 +74,6 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
     events_.set_source(rt::EventSource::kBus, i);
     buses_[i]->transmit(timing.t_k, images_[i], events_);
   }
-  const rt::Nanos t3 = rt::monotonic_now();
 
   for (auto& g : groups_) {
     g->fill_sample(timing, sample_);
@@ -83,7 +82,9 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
   }
   phases.ns[static_cast<std::size_t>(rt::Phase::kReceive)] = t1 - t0;
   phases.ns[static_cast<std::size_t>(rt::Phase::kControl)] = t2 - t1;
-  phases.ns[static_cast<std::size_t>(rt::Phase::kTransmit)] = t3 - t2;
+  // Transmit runs on to the end of the work (the samples' hand-off); the loop closes it.
+  phases.open_phase = static_cast<int>(rt::Phase::kTransmit);
+  phases.open_since = t2;
   return !all_finished;
 }
 

@@ -39,6 +39,9 @@ void CycleLoop::run() noexcept {
     const bool keep_going = task_.run_cycle(timing, phases);
 
     const Nanos work_end = monotonic_now();
+    if (phases.open_phase >= 0 && phases.open_phase < static_cast<int>(kPhaseCount)) {
+      phases.ns[phases.open_phase] = work_end - phases.open_since;
+    }
     const Nanos end = clock_.is_monotonic() ? work_end : clock_.now();
     stats_.wake_latency.record(timing.actual_wake - timing.planned_wake);
     stats_.compute.record(work_end - work_start);

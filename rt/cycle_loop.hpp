@@ -28,6 +28,10 @@ struct CycleTiming {
 /// Per-phase durations a task reports back for its cycle (ns); zero for phases it skipped.
 struct PhaseTimes {
   Nanos ns[kPhaseCount] = {0, 0, 0};
+  /// A task may leave its last phase open: it names the phase and when it began, and the loop
+  /// ends it with its own reading at the end of the work (one clock read fewer per cycle).
+  int open_phase = -1;
+  Nanos open_since = 0;
 };
 
 /// The work of a cycle, behind a seam so tests can drive the loop with a mock.

@@ -6,7 +6,9 @@
 #include <sched.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -63,6 +66,44 @@ void Process::kill(int signal) {
   }
 }
 
+int Process::wait_exit(double timeout_s) {
+  if (pid_ <= 0) return -1;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int st = 0;
+  while (::waitpid(pid_, &st, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > end) {
+      kill(SIGKILL);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  pid_ = -1;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+NotifySocket::NotifySocket(const std::string& path) : path_(path) {
+  ::unlink(path.c_str());
+  fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  if (fd_ < 0 || path.size() >= sizeof(addr.sun_path)) throw std::runtime_error("notify socket " + path);
+  std::memcpy(addr.sun_path, path.c_str(), path.size());
+  if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) < 0) {
+    throw std::runtime_error("notify socket " + path + ": " + std::strerror(errno));
+  }
+}
+
+NotifySocket::~NotifySocket() {
+  if (fd_ >= 0) ::close(fd_);
+  ::unlink(path_.c_str());
+}
+
+std::vector<std::string> NotifySocket::messages() {
+  char buf[4096];
+  for (ssize_t n; (n = ::recv(fd_, buf, sizeof(buf), 0)) > 0;) received_.emplace_back(buf, static_cast<std::size_t>(n));
+  return received_;
+}
+
 std::vector<DumpFrame> read_candump(const std::string& dir) {
   std::vector<DumpFrame> out;
   DIR* d = ::opendir(dir.c_str());
@@ -93,6 +134,24 @@ std::vector<DumpFrame> read_candump(const std::string& dir) {
     out.push_back(f);
   }
   return out;
+}
+
+const DumpFrame* find_frame(const std::vector<DumpFrame>& d, std::uint32_t id, double after_s, int cw) {
+  for (const auto& f : d) {
+    if (f.error || f.id != id || f.t_s < after_s) continue;
+    if (cw >= 0 && (f.data.size() < 2 || (f.data[0] | (f.data[1] << 8)) != cw)) continue;
+    return &f;
+  }
+  return nullptr;
+}
+
+bool has_candump_file(const std::string& dir) {
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) return false;
+  bool found = false;
+  while (dirent* e = ::readdir(d)) found = found || std::strncmp(e->d_name, "candump-", 8) == 0;
+  ::closedir(d);
+  return found;
 }
 
 std::string bin_dir() {

@@ -24,10 +24,30 @@ class Process {
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
   void kill(int signal);
+  /// Waits for the process to end; its exit status (128 + signal if killed), or −1 if it still
+  /// ran after `timeout_s` (it is then killed).
+  int wait_exit(double timeout_s);
   int pid() const noexcept { return pid_; }
 
  private:
   int pid_ = -1;
+};
+
+/// A datagram socket in the place of systemd's NOTIFY_SOCKET: what a service tells systemd.
+class NotifySocket {
+ public:
+  explicit NotifySocket(const std::string& path);
+  ~NotifySocket();
+  NotifySocket(const NotifySocket&) = delete;
+  NotifySocket& operator=(const NotifySocket&) = delete;
+  const std::string& path() const noexcept { return path_; }
+  /// Every message received so far (each a newline-separated list of assignments).
+  std::vector<std::string> messages();
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::vector<std::string> received_;
 };
 
 /// One frame of a `candump -l` log, time on CLOCK_REALTIME as candump writes it.
@@ -38,6 +58,10 @@ struct DumpFrame {
   std::vector<std::uint8_t> data;
 };
 std::vector<DumpFrame> read_candump(const std::string& dir);
+/// First frame with `id` (and controlword `cw`, for RPDOs) at or after `after_s`, or nullptr.
+const DumpFrame* find_frame(const std::vector<DumpFrame>& d, std::uint32_t id, double after_s, int cw = -1);
+/// Whether candump has created its log in `dir` (it does once its socket is bound).
+bool has_candump_file(const std::string& dir);
 
 /// The build's bin directory (where this test binary lives).
 std::string bin_dir();

@@ -21,7 +21,7 @@
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/sdo_channel.hpp"
 #include "drivers/canopen/socket_can_port.hpp"
-#include "tests/hil/hil_support.hpp"
+#include "tests/hil/hil_fixture.hpp"
 
 namespace motion::hil {
 namespace {
@@ -34,125 +34,6 @@ using drivers::cia402::DriveState;
 using drivers::cia402::Goal;
 using namespace std::chrono_literals;
 
-constexpr double kCycleS = 1e-3;
-
-// First frame with `id` (and cw, for RPDOs) at or after time t.
-const DumpFrame* find_frame(const std::vector<DumpFrame>& d, std::uint32_t id, double after_s,
-                             int cw = -1) {
-  for (const auto& f : d) {
-    if (f.error || f.id != id || f.t_s < after_s) continue;
-    if (cw >= 0 && (f.data.size() < 2 || (f.data[0] | (f.data[1] << 8)) != cw)) continue;
-    return &f;
-  }
-  return nullptr;
-}
-
-
-bool has_candump_file(const std::string& dir) {
-  DIR* d = ::opendir(dir.c_str());
-  if (d == nullptr) return false;
-  bool found = false;
-  while (dirent* e = ::readdir(d)) found = found || std::strncmp(e->d_name, "candump-", 8) == 0;
-  ::closedir(d);
-  return found;
-}
-
-class Hil : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = test_dir(std::string(info->test_suite_name()) + "." + info->name());
-    // Priorities inside the VM, which has one CPU: the master's loop 90, the drives 80 (they
-    // answer within the cycle), candump 70 (it stamps in the kernel, so it may read late but must
-    // not starve), this thread 60 (fault injection must get through while the others run).
-    sched_param sp{};
-    sp.sched_priority = 60;
-    pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // best effort: root in the VM
-    capture(kScenarioFrames);
-  }
-  // The frames the scenarios read back: NMT, SYNC and EMCY, axis 0's RPDO, SDO, heartbeats and
-  // error frames. The kernel filters the rest (TPDOs, the other RPDOs) out of candump's socket:
-  // inside user-mode Linux each system call costs tens of µs, and candump spends two per frame.
-  static constexpr const char* kScenarioFrames = "000:7FF,080:780,201:7FF,580:780,600:780,700:780,#FFFFFFFF";
-  // (Re)starts candump with `filters`; returns once its socket is bound.
-  void capture(const std::string& filters) {
-    if (candump_) candump_->kill(SIGTERM);
-    candump_.reset();
-    remove_candump_logs(dir_);
-    candump_ = std::make_unique<Process>(std::vector<std::string>{
-        "sh", "-c", "cd " + dir_ + " && exec chrt -f 70 candump -l vcan0," + filters});
-    // candump creates its log file once its socket is bound: from then on nothing is missed.
-    const auto deadline = std::chrono::steady_clock::now() + 5s;
-    while (!has_candump_file(dir_) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
-    ASSERT_TRUE(has_candump_file(dir_)) << "candump did not start";
-    std::this_thread::sleep_for(20ms);
-  }
-  void TearDown() override {
-    sims_.clear();
-    std::this_thread::sleep_for(50ms);
-    if (candump_) candump_->kill(SIGTERM);
-  }
-  void sim(const std::vector<int>& nodes, std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv = {"chrt", "-f", "80", bin_dir() + "/motion-drive-sim", "--interface", "vcan0"};
-    for (const int n : nodes) {
-      argv.push_back("--node-id");
-      argv.push_back(std::to_string(n));
-    }
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    const bool silent = std::find(extra.begin(), extra.end(), "--silent") != extra.end();
-    SocketCanPort watch("vcan0");
-    sims_.push_back(std::make_unique<Process>(argv, dir_ + "/sim.log"));
-    if (silent) {
-      std::this_thread::sleep_for(300ms);
-      return;
-    }
-    // Ready when every node's boot-up message is on the bus (process start is slow in the VM).
-    std::set<int> missing(nodes.begin(), nodes.end());
-    const rt::Nanos deadline = rt::monotonic_now() + 5 * rt::kNanosPerSecond;
-    drivers::canopen::CanFrame f;
-    while (!missing.empty() && rt::monotonic_now() < deadline) {
-      watch.wait_readable(10 * rt::kNanosPerMilli);
-      while (watch.receive(f)) {
-        if (f.id > 0x700 && f.id <= 0x77F && f.len == 1 && f.data[0] == 0) missing.erase(static_cast<int>(f.id - 0x700));
-      }
-    }
-    ASSERT_TRUE(missing.empty()) << "motion-drive-sim did not boot within 5 s";
-  }
-  static std::unique_ptr<CanOpenBus> bus(const drivers::canopen::CanOpenBusParams& p) {
-    return std::make_unique<CanOpenBus>(p, std::make_unique<SocketCanPort>("vcan0", SocketCanPort::Options{true, true}));
-  }
-  void ready() {}
-  // An SDO write from a second client on the bus: the fault injection.
-  static void inject(int node, std::uint16_t index, std::uint32_t value, int bytes) {
-    SocketCanPort side("vcan0");
-    drivers::canopen::SdoChannel sdo(side, rt::kNanosPerSecond);  // a loaded VM answers late
-    sdo.write(static_cast<std::uint8_t>(node), index, 0, value, bytes);
-  }
-  static std::uint32_t read(int node, std::uint16_t index, std::uint8_t sub = 0) {
-    SocketCanPort side("vcan0");
-    drivers::canopen::SdoChannel sdo(side, rt::kNanosPerSecond);  // a loaded VM answers late
-    return sdo.read_u32(static_cast<std::uint8_t>(node), index, sub);
-  }
-  // Runs the master; once every axis has been enabled for `settle` cycles calls `at`, then runs
-  // `tail` more cycles.
-  static void run_with(TestMaster& m, std::uint64_t settle, std::uint64_t tail, const std::function<void()>& at) {
-    m.run([&] {
-      m.wait_enabled_for(settle);
-      at();
-      m.stop_after(tail);
-    });
-  }
-  std::vector<DumpFrame> dump() {
-    candump_->kill(SIGTERM);
-    candump_.reset();
-    return read_candump(dir_);
-  }
-  std::string dir_;
-  std::unique_ptr<Process> candump_;
-  std::vector<std::unique_ptr<Process>> sims_;
-};
-
-bool enabled(std::uint16_t sw) { return drivers::cia402::decode_state(sw) == DriveState::kOperationEnabled; }
 
 TEST_F(Hil, BootOfThreeNodes) {
   sim({1, 2, 3});  // one process serving three node ids
@@ -567,68 +448,6 @@ TEST_F(Hil, Row7ErrorPassiveAndBusOff) {
     for (int i = 0; i < 2; ++i) EXPECT_NE(m.records()[k].cw[i], 0x000F) << "no re-enable after recovery";
   }
   EXPECT_TRUE(b->diagnostics(0).lost && b->diagnostics(1).lost);
-}
-
-TEST_F(Hil, Row8MasterKilledDrivesStopOnTheirOwn) {
-  sim({1, 2});
-  ready();
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    try {
-      auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
-      MasterPlan plan;
-      plan.mode = OperatingMode::kCyclicSyncVelocity;
-      plan.velocity_rad_s = 3.0;
-      TestMaster m(*b, plan);
-      b->activate();  // after the master's memory is set up: its heartbeat starts at once
-      m.run(15000);
-    } catch (...) {
-    }
-    ::_exit(0);
-  }
-  // The child master boots, configures and enables the drives; wait until they move.
-  std::int32_t v_before = 0;
-  for (int i = 0; i < 100 && std::abs(v_before) < 131072 / 4; ++i) {
-    std::this_thread::sleep_for(100ms);
-    try {
-      v_before = static_cast<std::int32_t>(read(1, 0x606C));
-    } catch (const std::exception&) {
-    }
-  }
-  EXPECT_GT(std::abs(v_before), 131072 / 4) << "moving at 3 rad/s before the kill";
-  const auto kill_time = std::chrono::system_clock::now();
-  ::kill(child, SIGKILL);
-  int st = 0;
-  ::waitpid(child, &st, 0);
-  // 1016h consumer 1000 ms, then 6007h = quick stop: ramp from 3 rad/s at 125 rad/s², then disabled.
-  std::this_thread::sleep_for(1600ms);
-  for (const int n : {1, 2}) {
-    EXPECT_EQ(read(n, 0x6041) & 0x4F, 0x40u) << "node " << n << " Switch On Disabled by itself";
-    EXPECT_EQ(read(n, 0x606C), 0u) << "node " << n << " stopped";
-  }
-  const double t_kill = std::chrono::duration<double>(kill_time.time_since_epoch()).count();
-  // A restarted master comes up disabled: the drives stay in Switch On Disabled.
-  auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
-  b->activate();
-  for (const int n : {1, 2}) EXPECT_EQ(read(n, 0x6041) & 0x4F, 0x40u);
-  b->deactivate();
-  const auto d = dump();
-  for (const unsigned n : {1u, 2u}) {
-    const DumpFrame* e = find_frame(d, 0x80 + n, t_kill);
-    ASSERT_NE(e, nullptr) << "EMCY 8130h of node " << n;
-    EXPECT_EQ(e->data[0] | (e->data[1] << 8), 0x8130);
-    // From the master's last heartbeat on the wire: the drive's consumer time (1016h), plus
-    // however late the VM let the drive's 1 ms tick run.
-    double last_hb = 0.0;
-    for (const auto& x : d) {
-      if (!x.error && x.id == 0x77F && x.t_s < e->t_s) last_hb = x.t_s;
-    }
-    std::printf("[ figure ] node %u: SIGKILL → EMCY 8130h %.1f ms, last master heartbeat → EMCY %.1f ms\n", n,
-                (e->t_s - t_kill) * 1e3, (e->t_s - last_hb) * 1e3);
-    EXPECT_GE(e->t_s - last_hb, 1.0) << "not before the consumer time";
-    EXPECT_LT(e->t_s - last_hb, 1.6);
-  }
 }
 
 TEST_F(Hil, DcSyncEstimateConverges) {

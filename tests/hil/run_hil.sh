@@ -43,7 +43,7 @@ if [ ! -f "$out/done" ]; then
   exit 1
 fi
 echo "finished" > "$out/vm_status"
-failed=$(grep -l "<failure" "$out"/results/Hil.*.xml 2>/dev/null | sed 's#.*/\(Hil\.[A-Za-z0-9_]*\)\.xml$#\1#' | paste -sd: -)
+failed=$(grep -l "<failure" "$out"/results/Hil*.xml 2>/dev/null | sed 's#.*/\(Hil[A-Za-z]*\.[A-Za-z0-9_]*\)\.xml$#\1#' | paste -sd: -)
 if [ -n "$failed" ]; then
   echo "run_hil: retrying in a fresh VM: $failed"
   run_vm "$out/retry" "$failed"
@@ -55,7 +55,7 @@ if [ -n "$failed" ]; then
     fi
   done
   still=0
-  for f in "$out"/results/Hil.*.xml; do
+  for f in "$out"/results/Hil*.xml; do
     case "$f" in *.first.xml) continue ;; esac
     grep -q "<failure" "$f" && still=1
   done

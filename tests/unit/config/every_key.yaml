@@ -26,6 +26,7 @@ axes:
     position_max_rad: 2.75
     following_error_limit_rad: 0.1
     encoder_counts_per_rev: 4096
+    inertia_kgm2: 0.02
     initial_position_rad: 0.25
     following_error_velocity_gain_s: 0.02
     velocity_fault_rad_s: 3.5
@@ -54,6 +55,7 @@ axes:
     position_max_rad: 1.25
     following_error_limit_rad: 0.05
     encoder_counts_per_rev: 1e6
+    inertia_kgm2: 0.5
     initial_position_rad: -0.5
     following_error_velocity_gain_s: 0.01
     velocity_fault_rad_s: 6.0

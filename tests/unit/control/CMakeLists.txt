@@ -5,7 +5,7 @@ motion_test(control_foundation_test LABELS unit
 find_package(orocos_kdl REQUIRED)
 
 motion_test(chain_dynamics_test LABELS unit
-  SOURCES chain_dynamics_test.cpp chain_fixtures.cpp
+  SOURCES chain_dynamics_test.cpp independent_axes_test.cpp chain_fixtures.cpp
   LIBS motion_control motion_control_io)
 target_compile_definitions(chain_dynamics_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 

@@ -38,6 +38,35 @@ class RecordingTask final : public CycleTask {
   Nanos delay_ = 0;
 };
 
+// A task that leaves its last phase open: the loop closes it at the end of the work, so the
+// phase spans from where the task said it began to the loop's own end-of-work reading.
+class OpenPhaseTask final : public CycleTask {
+ public:
+  bool run_cycle(const CycleTiming& t, PhaseTimes& phases) noexcept override {
+    phases.ns[0] = 1000;  // a closed phase keeps what the task wrote
+    phases.open_phase = 2;
+    phases.open_since = monotonic_now();
+    const Nanos until = phases.open_since + 200'000;
+    while (monotonic_now() < until) {
+    }
+    return t.cycle + 1 < 20;
+  }
+};
+
+TEST(CycleLoop, AnOpenPhaseIsClosedAtTheEndOfTheWork) {
+  SimClock clock;
+  OpenPhaseTask task;
+  LoopConfig cfg;
+  cfg.period_ns = rt::kNanosPerMilli;
+  CycleLoop loop(clock, cfg, task);
+  loop.run();
+  const CycleStats& st = loop.stats();
+  EXPECT_EQ(st.phase[0].max(), 1000);
+  EXPECT_GE(st.phase[2].percentile(0.0), 200'000);            // at least the open span ...
+  EXPECT_LE(st.phase[2].max(), st.compute.max());              // ... and within the work
+  EXPECT_EQ(st.phase[1].max(), 0);
+}
+
 TEST(CycleLoop, NominalTimesLieOnTheGrid) {
   SimClock clock(123'456);
   RecordingTask task(clock);
