@@ -64,7 +64,25 @@ std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, con
   return nullptr;
 }
 
+std::size_t gain_sets(const config::GroupConfig& g, const std::string& law) {
+  if (law == "pid") return g.pid.gains.size();
+  if (law == "ctc") return g.ctc.gains.size();
+  if (law == "robust_ctc") return g.robust_ctc.gains.size();
+  return g.adaptive_ctc.gains.size();
+}
+
 }  // namespace
+
+std::vector<std::string> prepared_laws(const config::Config& c, const config::GroupConfig& g) {
+  std::vector<std::string> names = {g.law};
+  const bool has_model = group_model(c, g) != nullptr;
+  for (const std::string law : {"pid", "ctc", "robust_ctc", "adaptive_ctc"}) {
+    if (law == g.law || gain_sets(g, law) != g.axes.size()) continue;
+    if (law != "pid" && !has_model) continue;
+    names.push_back(law);
+  }
+  return names;
+}
 
 std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
   std::vector<std::unique_ptr<drivers::Bus>> buses;
@@ -116,6 +134,12 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       }
     }
     groups.push_back(std::make_unique<AxisGroup>(gp, make_law(c, g, group_model(c, g))));
+    const std::vector<std::string> laws = prepared_laws(c, g);
+    for (std::size_t k = 1; k < laws.size(); ++k) {
+      config::GroupConfig other = g;
+      other.law = laws[k];
+      groups.back()->add_law(make_law(c, other, group_model(c, g)));
+    }
   }
 
   auto cycle = std::make_unique<MotionCycle>(std::move(buses), std::move(groups));

@@ -25,6 +25,11 @@ rt::RtSettings rt_settings(const config::Config& config);
 /// Names of groups, buses and their axes, for logs that report by index.
 Naming make_naming(const config::Config& config);
 
+/// The laws a group is built with, the configured one first: then every other law whose gains
+/// the group's config gives (one set per axis) and whose model exists. set-law switches among
+/// them by index while the group is disabled.
+std::vector<std::string> prepared_laws(const config::Config& config, const config::GroupConfig& group);
+
 /// Axis names of a group in group order, for reports.
 std::vector<std::string> group_axis_names(const config::Config& config, std::size_t group);
 

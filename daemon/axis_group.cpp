@@ -1,4 +1,5 @@
 #include "daemon/axis_group.hpp"
+#include "daemon/trajectory_command.hpp"
 
 #include "control/laws/pid.hpp"
 
@@ -14,19 +15,36 @@ using drivers::cia402::Goal;
 using rt::EventCode;
 using rt::Severity;
 
-AxisGroup::AxisGroup(const GroupParams& params, LawBundle law)
-    : params_(params), bundle_(std::move(law)), law_(bundle_.law.get()) {
-  if (!law_) throw std::invalid_argument("group '" + params_.name + "': no control law");
-  if (law_->dof() != params_.dof) throw std::invalid_argument("group '" + params_.name + "': law and group differ in size");
+AxisGroup::AxisGroup(const GroupParams& params, LawBundle law) : params_(params), law_(nullptr) {
+  add_law(std::move(law));
+  law_ = laws_.front().law.get();
   const Eigen::Index n = params_.dof;
+  axis_limits_.velocity.resize(n);
+  axis_limits_.acceleration.resize(n);
+  axis_limits_.jerk.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    axis_limits_.velocity[i] = params_.limits[i].velocity_rad_s;
+    axis_limits_.acceleration[i] = params_.limits[i].acceleration_rad_s2;
+    axis_limits_.jerk[i] = params_.limits[i].jerk_rad_s3;
+  }
+  pending_limits_ = axis_limits_;
   reference_.resize(n);
   state_estimate_.resize(n);
   previous_position_.setZero(n);
   tau_.setZero(n);
   torque_limit_.setZero(n);
   for (Eigen::Index i = 0; i < n; ++i) torque_limit_[i] = params_.limits[i].torque_nm;
-  trajectory_.hold(reference_.position);
   pending_enable_ = params_.program.enabled && params_.program.auto_enable;
+}
+
+void AxisGroup::add_law(LawBundle law) {
+  if (!law.law) throw std::invalid_argument("group '" + params_.name + "': no control law");
+  if (law.law->dof() != params_.dof) throw std::invalid_argument("group '" + params_.name + "': law and group differ in size");
+  laws_.push_back(std::move(law));
+}
+
+void AxisGroup::reject(const GroupCommand& c, double why, drivers::EventSink& events) noexcept {
+  events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence), why);
 }
 
 void AxisGroup::bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command) {
@@ -124,20 +142,29 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, drivers::EventSink& 
         // Unaddressed axes keep their goal: the end of the running move, or where they are.
         std::array<double, drivers::kMaxAxes> target{};
         for (Eigen::Index i = 0; i < params_.dof; ++i) {
-          const double keep = moving_ ? trajectory_.goal()[i] : reference_.position[i];
+          const double keep = moving_ ? motion_.goal()[i] : reference_.position[i];
           target[i] = ((c.axis_mask >> i) & 1u) ? c.target_rad[i] : keep;
         }
+        const control::JointLimits limits = control::bounded(axis_limits_, c.velocity_limit_rad_s, c.acceleration_limit_rad_s2, c.jerk_limit_rad_s3);
         if (moving_) {
           pending_move_ = true;
           pending_target_ = target;
           pending_duration_s_ = c.duration_s;
+          pending_shape_ = c.shape;
+          pending_limits_ = limits;
         } else {
-          plan_move(now_, target, c.duration_s);
+          const control::PlanStatus s = plan_move(now_, target, c.duration_s, c.shape, limits);
+          if (s != control::PlanStatus::kOk) reject(c, -static_cast<double>(s), events);
         }
       } else {
-        events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
-                    static_cast<double>(state_));
+        reject(c, static_cast<double>(state_), events);
       }
+      break;
+    case GroupCommand::Type::kTrajectory:
+      start_trajectory(c, events);
+      break;
+    case GroupCommand::Type::kSetLaw:
+      set_law(c, events);
       break;
     case GroupCommand::Type::kShutdown:
       pending_enable_ = false;
@@ -222,32 +249,63 @@ bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, driv
   return healthy;
 }
 
-void AxisGroup::plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target,
-                          double duration_s) noexcept {
+control::PlanStatus AxisGroup::plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target,
+                                         double duration_s, control::MotionShape shape,
+                                         const control::JointLimits& limits) noexcept {
   const Eigen::Index n = params_.dof;
-  control::JointVector goal(n), vmax(n), amax(n), jmax(n);
+  control::JointVector goal(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     goal[i] = std::clamp(target[i], params_.limits[i].position_min_rad, params_.limits[i].position_max_rad);
-    vmax[i] = params_.limits[i].velocity_rad_s;
-    amax[i] = params_.limits[i].acceleration_rad_s2;
-    jmax[i] = params_.limits[i].jerk_rad_s3;
   }
-  const double shortest = control::QuinticTrajectory::minimum_duration(reference_.position, goal, vmax, amax, jmax);
-  trajectory_.plan(reference_.position, goal, std::max({duration_s, shortest, 1e-3}));
+  const control::PlanStatus s = motion_.plan_move(shape, reference_.position, goal, limits, duration_s);
+  if (s != control::PlanStatus::kOk) return s;
   segment_start_ = start;
   moving_ = true;
   dwelling_ = false;
+  return s;
+}
+
+void AxisGroup::start_trajectory(const GroupCommand& c, drivers::EventSink& events) noexcept {
+  // Like a move: from rest on the current reference, so not while a motion or a jog runs.
+  if (state_ != GroupState::kEnabled || jogging_ || moving_ || c.waypoint_count == 0 ||
+      c.waypoint_count > GroupCommand::kMaxWaypoints) {
+    reject(c, static_cast<double>(state_), events);
+    return;
+  }
+  const control::PlanStatus s = plan_trajectory(c, reference_.position, axis_limits_, motion_);
+  if (s != control::PlanStatus::kOk) {
+    reject(c, -static_cast<double>(s), events);
+    return;
+  }
+  params_.program.enabled = false;  // an operator's motion ends the demonstration program
+  segment_start_ = now_;
+  moving_ = true;
+  dwelling_ = false;
+}
+
+void AxisGroup::set_law(const GroupCommand& c, drivers::EventSink& events) noexcept {
+  if (state_ != GroupState::kDisabled || c.law_index >= laws_.size()) {
+    reject(c, static_cast<double>(state_), events);
+    return;
+  }
+  active_law_ = c.law_index;
+  law_ = laws_[active_law_].law.get();
+  law_->reset(state_estimate_);
 }
 
 void AxisGroup::step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
   const ProgramParams& p = params_.program;
   if (moving_) {
-    if (rt::to_seconds(timing.t_k - segment_start_) >= trajectory_.duration()) {
+    if (rt::to_seconds(timing.t_k - segment_start_) >= motion_.duration()) {
+      motion_.sample(motion_.duration(), reference_);  // exactly on the goal, at rest
       moving_ = false;
       events.post(Severity::kInfo, EventCode::kMotionDone, -1, static_cast<double>(next_waypoint_));
       if (pending_move_) {
         pending_move_ = false;
-        plan_move(timing.t_k, pending_target_, pending_duration_s_);
+        if (plan_move(timing.t_k, pending_target_, pending_duration_s_, pending_shape_, pending_limits_) !=
+            control::PlanStatus::kOk) {
+          events.post(Severity::kWarning, EventCode::kCommandRejected, -1, 0.0, 0.0);
+        }
       } else if (p.enabled) {
         dwelling_ = true;
         dwell_end_ = timing.t_k + rt::from_seconds(p.dwell_s);
@@ -262,7 +320,7 @@ void AxisGroup::step_program(const rt::CycleTiming& timing, drivers::EventSink& 
     if (!p.repeat) return;
     next_waypoint_ = 0;
   }
-  plan_move(timing.t_k, p.waypoints[next_waypoint_], p.move_time_s);
+  plan_move(timing.t_k, p.waypoints[next_waypoint_], p.move_time_s, control::MotionShape::kQuintic, axis_limits_);
   ++next_waypoint_;
 }
 
@@ -337,7 +395,7 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSi
       }
       step_program(timing, events);
       if (moving_) {
-        trajectory_.sample(rt::to_seconds(timing.t_k - segment_start_), reference_);
+        motion_.sample(rt::to_seconds(timing.t_k - segment_start_), reference_);
       } else {
         reference_.velocity.setZero();
         reference_.acceleration.setZero();
@@ -463,7 +521,6 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::Ev
         reference_.position = state_estimate_.position;
         reference_.velocity.setZero();
         reference_.acceleration.setZero();
-        trajectory_.hold(reference_.position);
         set_state(GroupState::kEnabled, events);
       } else if (timing.t_k - state_since_ > params_.enable_timeout_ns) {
         fault_stop(EventCode::kDriveFault, -1, 0.0, 0.0, events);
@@ -499,6 +556,7 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
   s.group = params_.index;
   s.state = state_;
   s.axis_count = static_cast<std::uint8_t>(params_.dof);
+  s.law = static_cast<std::uint8_t>(active_law_);
   for (Eigen::Index i = 0; i < params_.dof; ++i) {
     s.position_rad[i] = state_estimate_.position[i];
     s.velocity_rad_s[i] = state_estimate_.velocity[i];

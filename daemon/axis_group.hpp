@@ -4,10 +4,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "control/laws/controller.hpp"
 #include "control/models/dynamics_model.hpp"
-#include "control/trajectory/quintic.hpp"
+#include "control/trajectory/planned_motion.hpp"
 #include "daemon/cycle_sample.hpp"
 #include "daemon/group_command.hpp"
 #include "daemon/law_factory.hpp"
@@ -70,6 +71,11 @@ class AxisGroup {
  public:
   /// `law` comes with what it borrows (its model, its regressor); the group keeps them alive.
   AxisGroup(const GroupParams& params, LawBundle law);
+  /// Prepares another law that set-law may switch to while disabled (index 1, 2, … in the order
+  /// added; the constructor's is 0). Set-up only.
+  void add_law(LawBundle law);
+  std::size_t law_count() const noexcept { return laws_.size(); }
+  std::size_t active_law() const noexcept { return active_law_; }
 
   /// Wires group axis `i` to its slots in a bus's process image. Set-up only.
   void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
@@ -101,8 +107,11 @@ class AxisGroup {
   void read_feedback(const rt::CycleTiming& timing) noexcept;
   bool check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
   void update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
-  void plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target,
-                 double duration_s) noexcept;
+  control::PlanStatus plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target, double duration_s,
+                                control::MotionShape shape, const control::JointLimits& limits) noexcept;
+  void start_trajectory(const GroupCommand& c, drivers::EventSink& events) noexcept;
+  void set_law(const GroupCommand& c, drivers::EventSink& events) noexcept;
+  void reject(const GroupCommand& c, double why, drivers::EventSink& events) noexcept;
   void step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
   bool ramp_to_standstill(double dt_s) noexcept;
   void step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
@@ -112,7 +121,8 @@ class AxisGroup {
   bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
 
   GroupParams params_;
-  LawBundle bundle_;
+  std::vector<LawBundle> laws_;
+  std::size_t active_law_ = 0;
   control::Controller* law_;
   std::array<const drivers::AxisFeedback*, drivers::kMaxAxes> feedback_{};
   std::array<drivers::AxisCommand*, drivers::kMaxAxes> command_{};
@@ -132,6 +142,8 @@ class AxisGroup {
   bool pending_move_ = false;
   std::array<double, drivers::kMaxAxes> pending_target_{};
   double pending_duration_s_ = 0.0;
+  control::MotionShape pending_shape_ = control::MotionShape::kQuintic;
+  control::JointLimits pending_limits_;
   bool jogging_ = false;
   bool jog_expired_ = false;
   rt::Nanos jog_deadline_ = 0;
@@ -141,7 +153,8 @@ class AxisGroup {
   rt::Nanos segment_start_ = 0;
   rt::Nanos dwell_end_ = 0;
 
-  control::QuinticTrajectory trajectory_;
+  control::PlannedMotion motion_;
+  control::JointLimits axis_limits_;  ///< each axis's own v, a, j
   control::JointReference reference_;
   control::JointState state_estimate_;
   control::JointVector previous_position_;

@@ -29,6 +29,7 @@ struct CycleSample {
   std::uint8_t group = 0;
   GroupState state = GroupState::kDisabled;
   std::uint8_t axis_count = 0;
+  std::uint8_t law = 0;  ///< the active law: an index into the group's prepared laws
   std::array<double, drivers::kMaxAxes> position_rad{};
   std::array<double, drivers::kMaxAxes> velocity_rad_s{};   ///< the estimate the law used
   std::array<double, drivers::kMaxAxes> torque_nm{};        ///< commanded (after limits)

@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include "config/hash.hpp"
+#include "daemon/assembly.hpp"
+#include "daemon/trajectory_command.hpp"
 #include "dds/motiond_dds.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "rt/clock.hpp"
@@ -51,12 +53,21 @@ dds::MotiondDdsSetup make_setup(const config::Config& c) {
                                    a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
     }
   }
-  s.validation.laws = {g.law};
+  s.validation.laws = prepared_laws(c, g);
   return s;
 }
 
+control::MotionShape shape_of(dds::TrajectoryType t) {
+  switch (t) {
+    case dds::TrajectoryType::kTrapezoidal: return control::MotionShape::kTrapezoid;
+    case dds::TrajectoryType::kJerkLimited: return control::MotionShape::kSCurve;
+    case dds::TrajectoryType::kQuintic: break;
+  }
+  return control::MotionShape::kQuintic;
+}
+
 /// A validated network command as the cycle takes it; false when the cycle has no such command.
-bool translate(const dds::Command& in, std::size_t axis_count, GroupCommand& out) {
+bool translate(const dds::Command& in, std::size_t axis_count, const std::vector<std::string>& laws, GroupCommand& out) {
   out = GroupCommand{};
   out.group = 0;
   out.sequence = in.request_id;
@@ -72,7 +83,13 @@ bool translate(const dds::Command& in, std::size_t axis_count, GroupCommand& out
     case dds::CommandKind::kDisable: out.type = GroupCommand::Type::kDisable; return true;
     case dds::CommandKind::kQuickStop: out.type = GroupCommand::Type::kQuickStop; return true;
     case dds::CommandKind::kFaultReset: out.type = GroupCommand::Type::kFaultReset; return true;
-    case dds::CommandKind::kMove: out.type = GroupCommand::Type::kMove; return true;
+    case dds::CommandKind::kMove:
+      out.type = GroupCommand::Type::kMove;
+      out.shape = shape_of(in.trajectory);
+      out.velocity_limit_rad_s = in.velocity_limit_rad_s;
+      out.acceleration_limit_rad_s2 = in.acceleration_limit_rad_s2;
+      out.jerk_limit_rad_s3 = in.jerk_limit_rad_s3;
+      return true;
     case dds::CommandKind::kJog:
       out.type = GroupCommand::Type::kJog;
       out.deadline_ns = in.deadline_ns;
@@ -82,7 +99,26 @@ bool translate(const dds::Command& in, std::size_t axis_count, GroupCommand& out
       out.gains = {in.gains.kp, in.gains.ki, in.gains.kd, in.gains.kaw};
       return true;
     case dds::CommandKind::kTrajectory:
-    case dds::CommandKind::kSetLaw: return false;
+      if (in.waypoint_count > GroupCommand::kMaxWaypoints) return false;
+      out.type = GroupCommand::Type::kTrajectory;
+      out.velocity_limit_rad_s = in.velocity_limit_rad_s;
+      out.acceleration_limit_rad_s2 = in.acceleration_limit_rad_s2;
+      out.jerk_limit_rad_s3 = in.jerk_limit_rad_s3;
+      out.waypoint_count = in.waypoint_count;
+      for (std::size_t w = 0; w < in.waypoint_count; ++w) {
+        out.waypoint_time_s[w] = in.waypoints[w].time_s;
+        for (std::size_t i = 0; i < in.axis_count; ++i) out.waypoint_rad[w][in.axes[i]] = in.waypoints[w].positions_rad[i];
+      }
+      return true;
+    case dds::CommandKind::kSetLaw:
+      for (std::size_t k = 0; k < laws.size(); ++k) {
+        if (laws[k] == in.law.data()) {
+          out.type = GroupCommand::Type::kSetLaw;
+          out.law_index = static_cast<std::uint8_t>(k);
+          return true;
+        }
+      }
+      return false;  // validation knows the same list; never here
   }
   return false;
 }
@@ -93,12 +129,12 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
     : loop_(loop),
       cycle_(cycle),
       config_hash_(config::config_hash(config)),
-      law_(config.groups.front().law),
+      laws_(prepared_laws(config, config.groups.front())),
       report_(std::make_unique<dds::StatsReport>()) {
   const std::size_t axis_count = config.groups.front().axes.size();
   auto handler = [this, axis_count](const dds::Command& command) {
     GroupCommand c;
-    if (!translate(command, axis_count, c)) return false;  // answered "busy"; see the reply log
+    if (!translate(command, axis_count, laws_, c)) return false;  // answered "busy"; see the reply log
     if (!cycle_.remote_commands().try_push(c)) {
       ++commands_dropped_;
       return false;
@@ -113,12 +149,47 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
                    request.client_id, dds::reject_reason_name(reply.reason), reply.message);
     }
   };
-  dds_ = std::make_unique<dds::MotiondDds>(make_setup(config), handler, observer);
+  const config::GroupConfig& g = config.groups.front();
+  axis_count_ = g.axes.size();
+  const auto n = static_cast<Eigen::Index>(axis_count_);
+  axis_limits_.velocity.resize(n);
+  axis_limits_.acceleration.resize(n);
+  axis_limits_.jerk.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (const auto& a : config.axes) {
+      if (a.name != g.axes[static_cast<std::size_t>(i)]) continue;
+      axis_limits_.velocity[i] = a.velocity_limit_rad_s;
+      axis_limits_.acceleration[i] = a.acceleration_limit_rad_s2;
+      axis_limits_.jerk[i] = a.jerk_limit_rad_s3;
+    }
+  }
+  last_reference_.setZero(n);
+  scratch_ = std::make_unique<control::PlannedMotion>();
+  dds::MotiondDdsSetup setup = make_setup(config);
+  setup.validation.motion_check = [this](const dds::Command& c) { return check_motion(c); };
+  dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
                config.dds.domain_id);
 }
 
 DdsLink::~DdsLink() = default;
+
+std::string DdsLink::check_motion(const dds::Command& command) {
+  if (command.kind != dds::CommandKind::kTrajectory) return {};
+  GroupCommand c;
+  if (!translate(command, axis_count_, laws_, c)) return {};
+  std::lock_guard<std::mutex> lock(reference_mutex_);
+  if (!have_reference_) return {};  // nothing seen yet: the cycle decides
+  switch (plan_trajectory(c, last_reference_, axis_limits_, *scratch_)) {
+    case control::PlanStatus::kOk: return {};
+    case control::PlanStatus::kExceedsLimits:
+      return "the trajectory needs more than the velocity, acceleration or jerk limits from where the group is; "
+             "allow more time between waypoints";
+    case control::PlanStatus::kInvalidLimits: return "a velocity, acceleration or jerk bound is not positive";
+    case control::PlanStatus::kInvalidInput: return "the waypoints do not make a path (times or positions)";
+  }
+  return {};
+}
 
 void DdsLink::on_sample(const CycleSample& s) {
   if (s.group != 0) return;  // the DDS side speaks for the first group
@@ -129,6 +200,12 @@ void DdsLink::on_sample(const CycleSample& s) {
   moving_ = false;
   for (std::size_t i = 0; i < s.axis_count; ++i) moving_ = moving_ || s.reference_velocity_rad_s[i] != 0.0;
   t.group_state = wire_state(s.state, moving_);
+  law_index_ = s.law;
+  {
+    std::lock_guard<std::mutex> lock(reference_mutex_);
+    for (std::size_t i = 0; i < s.axis_count && i < axis_count_; ++i) last_reference_[static_cast<Eigen::Index>(i)] = s.reference_rad[i];
+    have_reference_ = true;
+  }
   t.axis_count = s.axis_count;
   for (std::size_t i = 0; i < s.axis_count && i < t.axes.size(); ++i) {
     auto& a = t.axes[i];
@@ -162,7 +239,7 @@ void DdsLink::tick() {
   report->drops.command = commands_dropped_;
   report->config_hash = config_hash_;
   report->version = "motiond 0.1.0";
-  report->law = law_;
+  report->law = law_index_ < laws_.size() ? laws_[law_index_] : laws_.front();
   report->group_state = wire_state(last_state_, moving_);
   dds_->publish_stats(*report);
   dds_->flush();

@@ -2,9 +2,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "config/config.hpp"
+#include "control/trajectory/planned_motion.hpp"
 #include "daemon/cycle_sample.hpp"
 #include "daemon/motion_cycle.hpp"
 #include "rt/cycle_loop.hpp"
@@ -12,6 +15,7 @@
 
 namespace motion::dds {
 class MotiondDds;
+struct Command;
 struct StatsReport;
 }  // namespace motion::dds
 
@@ -39,7 +43,17 @@ class DdsLink {
   rt::CycleLoop& loop_;
   MotionCycle& cycle_;
   std::string config_hash_;
-  std::string law_;
+  std::vector<std::string> laws_;  ///< the group's prepared laws; samples name the active one
+  std::uint8_t law_index_ = 0;
+  /// Whether a trajectory can be followed from the group's latest reference: answered to the
+  /// client before the command is queued (the cycle checks again, from where it then is).
+  std::string check_motion(const dds::Command& command);
+  std::size_t axis_count_ = 0;
+  control::JointLimits axis_limits_;
+  std::mutex reference_mutex_;  // on_sample (supervisor thread) vs. check_motion (command thread)
+  control::JointVector last_reference_;
+  bool have_reference_ = false;
+  std::unique_ptr<control::PlannedMotion> scratch_;  ///< large: allocated once
   std::unique_ptr<dds::StatsReport> report_;  // large (histograms): allocated once
   std::unique_ptr<dds::MotiondDds> dds_;
   GroupState last_state_ = GroupState::kDisabled;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 
+#include "control/trajectory/planned_motion.hpp"
 #include "drivers/process_image.hpp"
 
 namespace motion::daemon {
@@ -16,12 +17,16 @@ struct GroupCommand {
     kDisable,
     kQuickStop,
     kFaultReset,
-    kMove,      ///< quintic to `target_rad` in `duration_s` from rest
+    kMove,      ///< `shape` to `target_rad` (at least `duration_s` for a quintic) from rest
     kShutdown,  ///< clean exit: stop, ramp torque to zero, disable, finish
     kEStop,     ///< like quick stop, then latched as a fault
     kJog,       ///< velocity `velocity_rad_s` on the masked axes until `deadline_ns` after receipt
     kSetGains,  ///< PID gains of the masked axes, swapped at this cycle boundary
+    kTrajectory,  ///< through `waypoint_rad` at `waypoint_time_s` (from receipt) on the masked axes
+    kSetLaw,      ///< the group's prepared law `law_index`; only while disabled
   };
+  /// Waypoints of one trajectory command: the path also passes the start.
+  static constexpr std::size_t kMaxWaypoints = control::kMaxWaypoints - 1;
   Type type = Type::kDisable;
   std::uint8_t group = 0;
   std::uint64_t sequence = 0;
@@ -33,6 +38,13 @@ struct GroupCommand {
   struct Gains {
     double kp = 0.0, ki = 0.0, kd = 0.0, kaw = 0.0;
   } gains;
+  control::MotionShape shape = control::MotionShape::kQuintic;  ///< move
+  /// move, trajectory: bounds for this motion, 0 = each axis's own limit (never above it)
+  double velocity_limit_rad_s = 0.0, acceleration_limit_rad_s2 = 0.0, jerk_limit_rad_s3 = 0.0;
+  std::uint8_t waypoint_count = 0;
+  std::array<double, kMaxWaypoints> waypoint_time_s{};  ///< strictly increasing, > 0
+  std::array<std::array<double, drivers::kMaxAxes>, kMaxWaypoints> waypoint_rad{};
+  std::uint8_t law_index = 0;  ///< set-law: index into the group's prepared laws
 };
 
 }  // namespace motion::daemon

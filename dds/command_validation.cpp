@@ -238,6 +238,10 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     case CommandKind::kFaultReset:
       break;
   }
+  if (context.motion_check && motion_kind(kind)) {
+    std::string why = context.motion_check(cmd);
+    if (!why.empty()) return reject(RejectReason::kOutOfLimits, std::move(why));
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct ValidationContext {
   GroupState state = GroupState::kDisabled;
   std::vector<std::string> laws{"pid"};   ///< law names set-law accepts
   rt::Nanos max_jog_deadline_ns = 500 * rt::kNanosPerMilli;
+  /// The owner's last word on a motion command that passed every check above (e.g. whether a
+  /// trajectory can be followed within the limits from where the group is): a non-empty message
+  /// refuses it with kOutOfLimits. Runs on the validating thread; may be empty.
+  std::function<std::string(const Command&)> motion_check;
 };
 
 /// The outcome of validating one request: either an accepted Command, or a reason and a

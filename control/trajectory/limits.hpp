@@ -20,6 +20,17 @@ enum class PlanStatus : std::uint8_t {
   kExceedsLimits = 3,   ///< the requested motion (e.g. waypoint times) needs more than the limits
 };
 
+/// `axis` lowered to a command's bounds where one is given (> 0); never raised. RT-safe.
+inline JointLimits bounded(const JointLimits& axis, double v, double a, double j) noexcept {
+  JointLimits l = axis;
+  for (Eigen::Index i = 0; i < l.velocity.size(); ++i) {
+    if (v > 0.0 && v < l.velocity[i]) l.velocity[i] = v;
+    if (a > 0.0 && a < l.acceleration[i]) l.acceleration[i] = a;
+    if (j > 0.0 && j < l.jerk[i]) l.jerk[i] = j;
+  }
+  return l;
+}
+
 /// Relative slack allowed when checking a planned profile against its limits (round-off only).
 inline constexpr double kLimitTolerance = 1e-9;
 

@@ -6,7 +6,7 @@
 
 namespace motion::control {
 
-inline constexpr int kMaxWaypoints = 32;
+inline constexpr int kMaxWaypoints = 65;  // 64 commanded waypoints and the start
 
 /// A joint-space path through waypoints at given times: one quintic per joint and segment,
 /// continuous in position, velocity and acceleration, at rest at the first and last point.

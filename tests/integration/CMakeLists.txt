@@ -20,6 +20,10 @@ motion_test(jog_deadline_test LABELS integration
   SOURCES jog_deadline_test.cpp
   LIBS motion_daemon)
 
+motion_test(group_motion_commands_test LABELS integration
+  SOURCES group_motion_commands_test.cpp
+  LIBS motion_daemon)
+
 motion_test(motiond_dds_test LABELS integration
   SOURCES motiond_dds_test.cpp
   LIBS motion_config motion_test_subprocess nlohmann_json::nlohmann_json)

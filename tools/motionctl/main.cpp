@@ -180,6 +180,31 @@ std::uint8_t profile_code(const std::string& name) {
   throw Exit{kExitError};
 }
 
+// "T:Q1,Q2,..." → a waypoint at T seconds with one position per axis.
+motion::dds::WaypointRequest parse_waypoint(const std::string& text) {
+  motion::dds::WaypointRequest w;
+  const auto colon = text.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no ':'");
+    std::size_t used = 0;
+    w.time_s = std::stod(text.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument("time");
+    std::string rest = text.substr(colon + 1);
+    for (std::size_t at = 0; at <= rest.size();) {
+      const auto comma = rest.find(',', at);
+      const std::string item = rest.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+      w.positions_rad.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument("position");
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+  } catch (const std::exception&) {
+    std::cerr << "motionctl: --point '" << text << "' is not T:Q1[,Q2...] (seconds, then radians)\n";
+    throw Exit{kExitError};
+  }
+  return w;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,6 +242,23 @@ int main(int argc, char** argv) {
   move->add_option("--acceleration", move_a, "acceleration limit (rad/s^2)");
   move->add_option("--jerk", move_j, "jerk limit (rad/s^3)");
   move->add_option("--profile", move_profile, "quintic, trapezoidal or jerk_limited");
+
+  auto* trajectory = app.add_subcommand("trajectory", "through timed waypoints, from where the axes are");
+  std::vector<std::string> path_axes;
+  std::vector<std::string> path_points;
+  double path_v = 0.0, path_a = 0.0, path_j = 0.0;
+  trajectory->add_option("--axis", path_axes, "axis name or index (repeat for several)")->required();
+  trajectory->add_option("--point", path_points, "T:Q1[,Q2...] — reach these positions (rad, one per --axis) T s after the start; repeat")
+      ->required();
+  trajectory->add_option("--velocity", path_v, "velocity limit (rad/s); 0 = the axis limit");
+  trajectory->add_option("--acceleration", path_a, "acceleration limit (rad/s^2)");
+  trajectory->add_option("--jerk", path_j, "jerk limit (rad/s^3)");
+
+  auto* law = app.add_subcommand("law", "the group's control law");
+  law->require_subcommand(1);
+  auto* law_set = law->add_subcommand("set", "switch to a prepared law (the group must be disabled)");
+  std::string law_name;
+  law_set->add_option("name", law_name, "pid, ctc, robust_ctc or adaptive_ctc")->required();
 
   auto* jog = app.add_subcommand("jog", "velocity jog with a deadman deadline");
   std::vector<std::string> jog_axes;
@@ -302,6 +344,20 @@ int main(int argc, char** argv) {
       r.acceleration_limit_rad_s2 = move_a;
       r.jerk_limit_rad_s3 = move_j;
       r.trajectory_type = profile_code(move_profile);
+      Session(g, true).command(r);
+    }
+    if (trajectory->parsed()) {
+      CommandRequest r = simple(CommandKind::kTrajectory);
+      r.axes = path_axes;
+      r.velocity_limit_rad_s = path_v;
+      r.acceleration_limit_rad_s2 = path_a;
+      r.jerk_limit_rad_s3 = path_j;
+      for (const auto& p : path_points) r.waypoints.push_back(parse_waypoint(p));
+      Session(g, true).command(r);
+    }
+    if (law_set->parsed()) {
+      CommandRequest r = simple(CommandKind::kSetLaw);
+      r.law = law_name;
       Session(g, true).command(r);
     }
     if (jog->parsed()) {

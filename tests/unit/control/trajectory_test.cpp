@@ -4,6 +4,7 @@
 #include <random>
 
 #include "control/trajectory/synchronized_move.hpp"
+#include "control/trajectory/planned_motion.hpp"
 #include "control/trajectory/waypoint_path.hpp"
 
 namespace motion::control {
@@ -150,6 +151,64 @@ TEST(Trajectories, WaypointPathPassesItsPointsWithinLimitsOrIsRejected) {
   EXPECT_EQ(path.plan(p, fast, 4, limits), PlanStatus::kExceedsLimits);
   const double unordered[4] = {0.0, 2.0, 1.0, 3.0};
   EXPECT_EQ(path.plan(p, unordered, 4, limits), PlanStatus::kInvalidInput);
+}
+
+// Each shape through the one interface: within the limits, from start to goal, the same
+// motion as its generator alone; a failed plan leaves the motion being followed as it was.
+TEST(Trajectories, PlannedMotionKeepsEachShapesPromise) {
+  const JointLimits limits = make_limits(2, 1.5, 4.0, 50.0);
+  JointVector q0(2), q1(2);
+  q0 << 0.2, -0.3;
+  q1 << 1.4, 0.6;
+  for (const MotionShape shape : {MotionShape::kQuintic, MotionShape::kTrapezoid, MotionShape::kSCurve}) {
+    PlannedMotion m;
+    ASSERT_EQ(m.plan_move(shape, q0, q1, limits), PlanStatus::kOk);
+    EXPECT_EQ(m.shape(), shape);
+    EXPECT_EQ(m.goal(), q1);
+    check_samples(m, 0.0, m.duration(), limits, shape != MotionShape::kTrapezoid, q0, q1);
+  }
+  // The quintic is the shortest one within the limits, or longer when asked.
+  PlannedMotion quintic;
+  ASSERT_EQ(quintic.plan_move(MotionShape::kQuintic, q0, q1, limits), PlanStatus::kOk);
+  EXPECT_DOUBLE_EQ(quintic.duration(), QuinticTrajectory::minimum_duration(q0, q1, limits.velocity, limits.acceleration, limits.jerk));
+  ASSERT_EQ(quintic.plan_move(MotionShape::kQuintic, q0, q1, limits, 5.0), PlanStatus::kOk);
+  EXPECT_DOUBLE_EQ(quintic.duration(), 5.0);
+  // The time-optimal trapezoid is never slower than the quintic under the same v and a.
+  PlannedMotion trapezoid;
+  ASSERT_EQ(trapezoid.plan_move(MotionShape::kTrapezoid, q0, q1, limits), PlanStatus::kOk);
+  ASSERT_EQ(quintic.plan_move(MotionShape::kQuintic, q0, q1, limits), PlanStatus::kOk);
+  EXPECT_LE(trapezoid.duration(), quintic.duration());
+}
+
+TEST(Trajectories, PlannedMotionPathAndAFailedPlanLeavesTheCurrentOne) {
+  const JointLimits limits = make_limits(2, 2.0, 6.0, 60.0);
+  JointVector p[3];
+  for (auto& x : p) x.resize(2);
+  p[0] << 0.0, 0.0;
+  p[1] << 0.8, -0.4;
+  p[2] << 1.2, 0.5;
+  const double times[3] = {0.0, 1.5, 3.0};
+  PlannedMotion m;
+  ASSERT_EQ(m.plan_path(p, times, 3, limits), PlanStatus::kOk);
+  EXPECT_EQ(m.shape(), MotionShape::kPath);
+  EXPECT_DOUBLE_EQ(m.duration(), 3.0);
+  EXPECT_EQ(m.goal(), p[2]);
+  JointReference before, after;
+  m.sample(1.5, before);
+  EXPECT_LT((before.position - p[1]).cwiseAbs().maxCoeff(), 1e-12);
+  const double fast[3] = {0.0, 0.1, 0.2};
+  EXPECT_EQ(m.plan_path(p, fast, 3, limits), PlanStatus::kExceedsLimits);
+  const double late_start[3] = {0.5, 1.5, 3.0};
+  EXPECT_EQ(m.plan_path(p, late_start, 3, limits), PlanStatus::kInvalidInput);
+  JointVector far(2);
+  far << 1e3, 0.0;
+  JointLimits bad = limits;
+  bad.velocity[0] = 0.0;
+  EXPECT_EQ(m.plan_move(MotionShape::kQuintic, p[0], far, bad), PlanStatus::kInvalidLimits);
+  m.sample(1.5, after);
+  EXPECT_EQ(m.shape(), MotionShape::kPath);
+  EXPECT_EQ(after.position, before.position) << "the path being followed is untouched";
+  EXPECT_DOUBLE_EQ(m.duration(), 3.0);
 }
 
 }  // namespace

@@ -303,5 +303,25 @@ TEST(SequenceTracker, MemoryIsBoundedAndTheLeastRecentClientIsForgotten) {
   EXPECT_EQ(t.advance("flood-999", 1, 2), Status::kStale);
 }
 
+// The owner's motion check has the last word on motion commands that passed everything else,
+// and is not asked about anything else.
+TEST(CommandValidation, TheOwnersMotionCheckRefusesWithItsReason) {
+  ValidationContext c = context();
+  int asked = 0;
+  c.motion_check = [&asked](const Command& cmd) -> std::string {
+    ++asked;
+    return cmd.kind == CommandKind::kTrajectory && cmd.waypoints[0].time_s < 1.0 ? "too fast from here" : "";
+  };
+  const Verdict slow = validate_command(trajectory({{2.0, {0.5, 0.5}}}), c);
+  EXPECT_TRUE(slow.accepted()) << slow.message;
+  const Verdict fast = validate_command(trajectory({{0.2, {0.5, 0.5}}}), c);
+  EXPECT_EQ(fast.reason, RejectReason::kOutOfLimits);
+  EXPECT_EQ(fast.message, "too fast from here");
+  EXPECT_EQ(asked, 2);
+  EXPECT_TRUE(validate_command(request(CommandKind::kDisable), c).accepted());
+  EXPECT_EQ(reason(trajectory({{0.2, {9.0, 0.5}}}), c), RejectReason::kOutOfLimits);  // the soft limit first
+  EXPECT_EQ(asked, 2) << "neither a disable nor a command refused earlier is passed on";
+}
+
 }  // namespace
 }  // namespace motion::dds

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <thread>
 
@@ -94,25 +96,35 @@ struct Triple {
 TEST(LatestValue, ReaderNeverSeesATornValue) {
   LatestValue<Triple> box;
   std::atomic<bool> done{false};
+  std::atomic<std::uint64_t> reads{0};
+  std::uint64_t final_value = 0;
+  // The writer keeps publishing until the reader has read often enough that the two really
+  // overlapped (a loaded machine may otherwise run the whole writer before the reader starts).
   std::thread writer([&] {
-    for (std::uint64_t i = 1; i <= 500'000; ++i) box.publish(Triple{i, i * 3, i * 7});
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    std::uint64_t i = 1;
+    for (; i <= 500'000 || reads.load(std::memory_order_relaxed) < 100; ++i) {
+      box.publish(Triple{i, i * 3, i * 7});
+      if ((i & 0xFFFF) == 0 && std::chrono::steady_clock::now() > give_up) break;
+    }
+    final_value = i - 1;
     done.store(true, std::memory_order_release);
   });
   Triple t{};
-  std::uint64_t last = 0, reads = 0;
+  std::uint64_t last = 0;
   while (!done.load(std::memory_order_acquire)) {
     if (box.read(t)) {
       ASSERT_EQ(t.b, t.a * 3);
       ASSERT_EQ(t.c, t.a * 7);
       ASSERT_GT(t.a, last);  // newer each time
       last = t.a;
-      ++reads;
+      reads.fetch_add(1, std::memory_order_relaxed);
     }
   }
   writer.join();
   if (box.read(t)) last = t.a;
-  EXPECT_EQ(last, 500'000u);  // the final value is never lost
-  EXPECT_GT(reads, 0u);
+  EXPECT_EQ(last, final_value);  // the final value is never lost
+  EXPECT_GE(reads.load(), 100u) << "the reader never ran beside the writer";
 }
 
 }  // namespace
