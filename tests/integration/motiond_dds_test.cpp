@@ -37,6 +37,10 @@ class MotiondDds : public ::testing::Test {
     std::string text(motion::config::embedded_default_yaml());
     replace(text, "domain_id: 0", "domain_id: " + domain_);
     replace(text, "program:\n  enabled: true", "program:\n  enabled: false");
+    // Computed torque prepared beside PID, for set-law.
+    replace(text, "    pid:\n      anti_windup",
+            "    ctc:\n      gains:\n        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n"
+            "        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n    pid:\n      anti_windup");
     config_path_ = temp_path("motiond.yaml");
     std::ofstream(config_path_) << text;
     daemon_ = std::make_unique<motion::test::BackgroundProcess>(
@@ -112,6 +116,48 @@ TEST_F(MotiondDds, IsDiscoveredEnablesMovesRecordsAndRejectsWithAReason) {
   EXPECT_NEAR(after["axes"][1]["position_rad"].get<double>(), 0.5, 0.01);
   EXPECT_NEAR(after["axes"][0]["position_rad"].get<double>(), 0.0, 0.01);  // the shoulder stayed
   std::filesystem::remove(csv);
+}
+
+TEST_F(MotiondDds, TrajectoryAndLawChangeAsAnOperatorSendsThem) {
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  // 1 rad in 50 ms is far beyond the elbow's limits: refused before anything moves, with why.
+  const auto too_fast = ctl({"trajectory", "--axis", "elbow", "--point", "0.05:1.0"});
+  EXPECT_NE(too_fast.exit_code, 0);
+  EXPECT_NE(too_fast.output.find("limits"), std::string::npos) << too_fast.output;
+  const auto path = ctl({"trajectory", "--axis", "elbow", "--point", "1.0:0.3", "--point", "2.0:0.5"});
+  ASSERT_EQ(path.exit_code, 0) << path.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  ASSERT_TRUE(wait_for_state("enabled"));
+  auto now = status();
+  EXPECT_NEAR(now["axes"][1]["position_rad"].get<double>(), 0.5, 0.01);
+
+  // A law changes only while the group is disabled.
+  const auto while_enabled = ctl({"law", "set", "ctc"});
+  EXPECT_NE(while_enabled.exit_code, 0);
+  EXPECT_NE(while_enabled.output.find("disabled"), std::string::npos) << while_enabled.output;
+  ASSERT_EQ(ctl({"disable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("disabled"));
+  const auto unknown = ctl({"law", "set", "magic"});
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("known: pid, ctc"), std::string::npos) << unknown.output;
+  ASSERT_EQ(ctl({"law", "set", "ctc"}).exit_code, 0);
+  bool ctc = false;
+  for (int i = 0; i < 20 && !ctc; ++i) {  // motiond/stats comes once a second
+    const auto g = ctl({"--json", "gains", "get"});
+    const auto start = g.output.find('{');
+    if (start != std::string::npos) ctc = nlohmann::json::parse(g.output.substr(start), nullptr, false).value("law", "") == "ctc";
+    if (!ctc) std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  EXPECT_TRUE(ctc) << "motiond/stats names the law in use";
+  // And the arm moves under computed torque.
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  ASSERT_EQ(ctl({"move", "--axis", "elbow", "--position", "0.0"}).exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_TRUE(wait_for_state("enabled"));
+  now = status();
+  EXPECT_NEAR(now["axes"][1]["position_rad"].get<double>(), 0.0, 0.01);
 }
 
 }  // namespace
