@@ -20,6 +20,8 @@ struct CanFrame {
   rt::Nanos rx_ns = 0;  ///< kernel receive stamp on CLOCK_MONOTONIC (0 when unknown)
 
   bool is_error() const noexcept { return (flags & kError) != 0; }
+  /// A remote request: its DLC says how much it asks for, it carries no data.
+  bool is_rtr() const noexcept { return (flags & kRtr) != 0; }
   bool is_echo() const noexcept { return (flags & kEcho) != 0; }
 };
 

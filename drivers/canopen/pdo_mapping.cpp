@@ -180,7 +180,7 @@ void PdoMap::pack(const RawInputs& v, CanFrame& frame) const noexcept {
 }
 
 bool PdoMap::unpack(const CanFrame& frame, RawInputs& v) const noexcept {
-  if (frame.len != length_ || frame.is_error()) return false;
+  if (frame.len != length_ || frame.is_error() || frame.is_rtr()) return false;  // an RTR has no data
   for (std::size_t i = 0; i < count_; ++i) {
     const Slot& s = slots_[i];
     set_input(v, s.field, get_integer(&frame.data[s.offset], s.bytes, s.is_signed));
@@ -189,7 +189,7 @@ bool PdoMap::unpack(const CanFrame& frame, RawInputs& v) const noexcept {
 }
 
 bool PdoMap::unpack(const CanFrame& frame, RawOutputs& v) const noexcept {
-  if (frame.len != length_ || frame.is_error()) return false;
+  if (frame.len != length_ || frame.is_error() || frame.is_rtr()) return false;  // an RTR has no data
   for (std::size_t i = 0; i < count_; ++i) {
     const Slot& s = slots_[i];
     set_output(v, s.field, get_integer(&frame.data[s.offset], s.bytes, s.is_signed));

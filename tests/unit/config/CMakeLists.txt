@@ -6,7 +6,7 @@ motion_test(config_test LABELS unit
 target_compile_definitions(config_test PRIVATE
   MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config"
   MOTION_CONFIG_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  MOTION_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/config/corpus")
+  MOTION_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/config_loader")
 
 motion_test(config_service_keys_test LABELS unit
   SOURCES service_keys_test.cpp

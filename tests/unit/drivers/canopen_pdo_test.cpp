@@ -92,7 +92,7 @@ TEST(PdoMap, EveryMappableTypePacksAndUnpacksBothDirections) {
   }
 }
 
-TEST(PdoMap, ShortLongAndErrorFramesAreRefusedAndLeaveTheValuesAlone) {
+TEST(PdoMap, ShortLongErrorAndRemoteFramesAreRefusedAndLeaveTheValuesAlone) {
   const PdoMap m = PdoMap::compile({{0x6041, 0}, {0x6064, 0}}, false, "tpdo1");
   RawInputs v;
   v.statusword = 0x1234;
@@ -107,6 +107,11 @@ TEST(PdoMap, ShortLongAndErrorFramesAreRefusedAndLeaveTheValuesAlone) {
   f.len = 6;
   f.flags = CanFrame::kError;
   EXPECT_FALSE(m.unpack(f, v));
+  // A remote request on the TPDO's COB-ID (another master asking for it) has the right DLC
+  // but no data: it is not the drive's feedback.
+  f.flags = CanFrame::kRtr;
+  EXPECT_FALSE(m.unpack(f, v));
+  EXPECT_EQ(v.statusword, 0x1234);
   f.flags = 0;
   EXPECT_TRUE(m.unpack(f, v));
   EXPECT_EQ(v.statusword, 0x0227);
