@@ -92,7 +92,6 @@ class Hil : public ::testing::Test {
   static std::unique_ptr<drivers::canopen::CanOpenBus> bus(const drivers::canopen::CanOpenBusParams& p) {
     return std::make_unique<drivers::canopen::CanOpenBus>(p, std::make_unique<SocketCanPort>("vcan0", SocketCanPort::Options{true, true}));
   }
-  void ready() {}
   // An SDO write from a second client on the bus: the fault injection.
   static void inject(int node, std::uint16_t index, std::uint32_t value, int bytes) {
     SocketCanPort side("vcan0");

@@ -230,8 +230,11 @@ TEST_F(HilDaemon, Row8MotiondKilledDrivesStopOnTheirOwn) {
     EXPECT_EQ(read(n, 0x606C), 0u) << "node " << n << " stopped";
   }
   // A restarted motiond (no program) comes up disabled: the drives stay Switch On Disabled.
+  // Its READY is awaited before the next SDO read: a second client on the node's SDO channel
+  // while motiond configures the node would garble both transfers.
   DaemonPlan idle = plan;
   idle.waypoints.clear();
+  notify_->forget();
   auto again = start_daemon(idle, {"--duration", "3"}, "restart");
   ASSERT_TRUE(wait_ready(10.0)) << read_file(dir_ + "/restart.log");
   for (const int n : {1, 2}) EXPECT_EQ(read(n, 0x6041) & 0x4F, 0x40u) << "node " << n << " after the restart";

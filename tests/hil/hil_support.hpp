@@ -43,6 +43,11 @@ class NotifySocket {
   const std::string& path() const noexcept { return path_; }
   /// Every message received so far (each a newline-separated list of assignments).
   std::vector<std::string> messages();
+  /// Drops what was received so far (before the next service starts).
+  void forget() {
+    messages();
+    received_.clear();
+  }
 
  private:
   std::string path_;

@@ -37,7 +37,6 @@ using namespace std::chrono_literals;
 
 TEST_F(Hil, BootOfThreeNodes) {
   sim({1, 2, 3});  // one process serving three node ids
-  ready();
   auto b = bus(bus_params({1, 2, 3}, OperatingMode::kCyclicSyncPosition, true));
   ASSERT_NO_THROW(b->activate());
   for (const int n : {1, 2, 3}) {
@@ -68,7 +67,6 @@ TEST_F(Hil, BootOfThreeNodes) {
 
 TEST_F(Hil, EnableAll) {
   sim({1, 2, 3});
-  ready();
   auto b = bus(bus_params({1, 2, 3}, OperatingMode::kCyclicSyncPosition, true));
   TestMaster m(*b, MasterPlan{});
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
@@ -121,9 +119,26 @@ Tracking max_tracking_error(const TestMaster& m, std::size_t axes, long from) {
   return t;
 }
 
+// Two axes tracking a 1 rad swing: the error beyond one target step after `settle` cycles of
+// enable transient stays below `bound`, enough cycles are judged, and axis `moving` really moved.
+void check_tracking(const TestMaster& m, const char* what, long settle, double bound, std::size_t moving) {
+  const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
+  ASSERT_GE(on, 0);
+  const Tracking t = max_tracking_error(m, 2, on + settle);
+  std::printf("[ figure ] %s beyond one target step %.5f rad (%zu cycles judged, %zu after a VM stall)\n", what,
+              t.worst, t.judged, t.after_stall);
+  EXPECT_LT(t.worst, bound);
+  EXPECT_GT(t.judged, 3 * t.after_stall) << "the VM stalled too often to judge the tracking";
+  double excursion = 0.0;
+  const auto start = static_cast<std::size_t>(on);
+  for (std::size_t k = start; k < m.cycles_run(); ++k) {
+    excursion = std::max(excursion, std::abs(m.records()[k].q[moving] - m.records()[start].q[moving]));
+  }
+  EXPECT_GT(excursion, 0.5) << "the axis must really move (the reference swings 1 rad)";
+}
+
 TEST_F(Hil, CspTrackingAt1kHz) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncPosition));
   MasterPlan plan;
   plan.amplitude_rad = 0.5;
@@ -131,23 +146,11 @@ TEST_F(Hil, CspTrackingAt1kHz) {
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
   m.run(600);
-  const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
-  ASSERT_GE(on, 0);
-  const Tracking t = max_tracking_error(m, 2, on + 5);
-  std::printf("[ figure ] CSP max following error beyond one target step %.5f rad (%zu cycles judged, %zu after a VM stall)\n",
-              t.worst, t.judged, t.after_stall);
-  EXPECT_LT(t.worst, 0.01);
-  EXPECT_GT(t.judged, 3 * t.after_stall) << "the VM stalled too often to judge the tracking";
-  double excursion = 0.0;
-  for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
-    excursion = std::max(excursion, std::abs(m.records()[k].q[0] - m.records()[static_cast<std::size_t>(on)].q[0]));
-  }
-  EXPECT_GT(excursion, 0.5) << "the axis must really move (the reference swings 1 rad)";
+  check_tracking(m, "CSP max following error", 5, 0.01, 0);
 }
 
 TEST_F(Hil, CstComputedTorqueTracking) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncTorque));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncTorque;
@@ -156,23 +159,11 @@ TEST_F(Hil, CstComputedTorqueTracking) {
   TestMaster m(*b, plan);
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
   m.run(600);
-  const long on = m.first_cycle([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
-  ASSERT_GE(on, 0);
-  const Tracking t = max_tracking_error(m, 2, on + 50);
-  std::printf("[ figure ] CST computed-torque max tracking error beyond one target step %.5f rad (%zu cycles judged, %zu after a VM stall)\n",
-              t.worst, t.judged, t.after_stall);
-  EXPECT_LT(t.worst, 0.05);
-  EXPECT_GT(t.judged, 3 * t.after_stall) << "the VM stalled too often to judge the tracking";
-  double excursion = 0.0;
-  for (std::size_t k = static_cast<std::size_t>(on); k < m.cycles_run(); ++k) {
-    excursion = std::max(excursion, std::abs(m.records()[k].q[1] - m.records()[static_cast<std::size_t>(on)].q[1]));
-  }
-  EXPECT_GT(excursion, 0.5) << "the axis must really move (the reference swings 1 rad)";
+  check_tracking(m, "CST computed-torque max tracking error", 50, 0.05, 1);
 }
 
 TEST_F(Hil, QuickStopAndDisable) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncVelocity;
@@ -245,7 +236,6 @@ void check_drive_fault(TestMaster& m, const std::vector<DumpFrame>& d, bool with
 
 TEST_F(Hil, Row1DriveFaultWithEmcy) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncVelocity;
@@ -258,7 +248,6 @@ TEST_F(Hil, Row1DriveFaultWithEmcy) {
 
 TEST_F(Hil, Row2FaultBitWithoutEmcy) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncVelocity;
@@ -271,7 +260,6 @@ TEST_F(Hil, Row2FaultBitWithoutEmcy) {
 
 TEST_F(Hil, Row3HeartbeatLost) {
   sim({1, 2});
-  ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
   MasterPlan plan;
@@ -317,7 +305,6 @@ TEST_F(Hil, Row4NodeNeverBoots) {
   capture("0:0,#FFFFFFFF");  // every frame: the scenario asserts that none but boot traffic is sent
   sim({1});
   sim({3}, {"--silent"});
-  ready();
   auto p = bus_params({1, 3}, OperatingMode::kCyclicSyncPosition);
   auto b = bus(p);
   const auto t0 = std::chrono::steady_clock::now();
@@ -343,7 +330,6 @@ TEST_F(Hil, Row4NodeNeverBoots) {
 
 TEST_F(Hil, Row5FeedbackStale) {
   sim({1, 2});
-  ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
   MasterPlan plan;
@@ -376,7 +362,6 @@ TEST_F(Hil, Row5FeedbackStale) {
 
 TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
   sim({1, 2});
-  ready();
   auto p = bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity);
   auto b = bus(p);
   MasterPlan plan;
@@ -418,7 +403,6 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
 
 TEST_F(Hil, Row7ErrorPassiveAndBusOff) {
   sim({1, 2});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncVelocity));
   MasterPlan plan;
   plan.mode = OperatingMode::kCyclicSyncVelocity;
@@ -453,7 +437,6 @@ TEST_F(Hil, Row7ErrorPassiveAndBusOff) {
 TEST_F(Hil, DcSyncEstimateConverges) {
   sim({1}, {"--drift-ppm", "50", "--offset-us", "123456"});
   sim({2}, {"--drift-ppm", "-30"});
-  ready();
   auto b = bus(bus_params({1, 2}, OperatingMode::kCyclicSyncPosition));
   TestMaster m(*b, MasterPlan{});
   b->activate();  // after the master's memory is set up: its heartbeat starts at once
@@ -471,7 +454,6 @@ TEST_F(Hil, DcSyncEstimateConverges) {
 
 TEST_F(Hil, CansendByHandGetsTheDeviceType) {
   sim({5});
-  ready();
   Process cs({"cansend", "vcan0", "605#4000100000000000"});
   std::this_thread::sleep_for(200ms);
   const auto d = dump();

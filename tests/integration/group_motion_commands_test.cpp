@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "config/loader.hpp"
@@ -34,11 +36,25 @@ GroupCommand command(GroupCommand::Type type, std::uint64_t sequence = 0) {
   return c;
 }
 
-void run(const config::Config& cfg, ScriptedTask& task, daemon::MotionCycle& cycle) {
-  (void)cycle;
+// The cycle built from `cfg`, `script` played on simulated time up to `last_cycle`.
+struct ScriptRun {
+  std::unique_ptr<daemon::MotionCycle> cycle;
+  std::unique_ptr<ScriptedTask> task;
+};
+
+ScriptRun play(const config::Config& cfg, std::vector<std::pair<std::uint64_t, GroupCommand>> script,
+               std::uint64_t last_cycle) {
+  ScriptRun r;
+  r.cycle = daemon::build_motion_cycle(cfg);
+  r.cycle->activate();
+  r.task = std::make_unique<ScriptedTask>(*r.cycle);
+  r.task->samples.reserve(last_cycle + 100);
+  r.task->last_cycle = last_cycle;
+  r.task->script = std::move(script);
   rt::SimClock clock;
-  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), *r.task);
   loop.run();
+  return r;
 }
 
 const daemon::CycleSample* at_cycle(const ScriptedTask& task, std::uint64_t cycle) {
@@ -58,11 +74,6 @@ std::vector<const rt::Event*> rejections(const ScriptedTask& task) {
 
 TEST(GroupMotionCommands, ATrajectoryPassesItsWaypointsAtTheirTimes) {
   const config::Config cfg = default_without_program();
-  auto cycle = daemon::build_motion_cycle(cfg);
-  cycle->activate();
-  ScriptedTask task(*cycle);
-  task.samples.reserve(3000);
-  task.last_cycle = 2000;
   GroupCommand t = command(GroupCommand::Type::kTrajectory, 7);
   t.axis_mask = 0x3;
   t.waypoint_count = 2;
@@ -71,8 +82,8 @@ TEST(GroupMotionCommands, ATrajectoryPassesItsWaypointsAtTheirTimes) {
   t.waypoint_time_s[1] = 1.2;
   t.waypoint_rad[1] = {0.4, 0.3};
   const std::uint64_t at = 300;
-  task.script = {{10, command(GroupCommand::Type::kEnable)}, {at, t}};
-  run(cfg, task, *cycle);
+  const ScriptRun run = play(cfg, {{10, command(GroupCommand::Type::kEnable)}, {at, t}}, 2000);
+  const ScriptedTask& task = *run.task;
 
   EXPECT_TRUE(rejections(task).empty());
   const auto* start = at_cycle(task, at);
@@ -103,18 +114,13 @@ TEST(GroupMotionCommands, ATrajectoryPassesItsWaypointsAtTheirTimes) {
 
 TEST(GroupMotionCommands, ATrajectoryTheLimitsCannotFollowIsRefusedAndNothingMoves) {
   const config::Config cfg = default_without_program();
-  auto cycle = daemon::build_motion_cycle(cfg);
-  cycle->activate();
-  ScriptedTask task(*cycle);
-  task.samples.reserve(2000);
-  task.last_cycle = 800;
   GroupCommand t = command(GroupCommand::Type::kTrajectory, 9);
   t.axis_mask = 0x1;
   t.waypoint_count = 1;
   t.waypoint_time_s[0] = 0.1;
   t.waypoint_rad[0][0] = 2.0;  // 2 rad in 0.1 s: far beyond 3 rad/s
-  task.script = {{10, command(GroupCommand::Type::kEnable)}, {300, t}};
-  run(cfg, task, *cycle);
+  const ScriptRun run = play(cfg, {{10, command(GroupCommand::Type::kEnable)}, {300, t}}, 800);
+  const ScriptedTask& task = *run.task;
 
   const auto r = rejections(task);
   ASSERT_EQ(r.size(), 1u);
@@ -134,18 +140,13 @@ TEST(GroupMotionCommands, AMoveKeepsTheBoundAndShapeItAsksFor) {
   const config::Config cfg = default_without_program();
   for (const control::MotionShape shape :
        {control::MotionShape::kQuintic, control::MotionShape::kTrapezoid, control::MotionShape::kSCurve}) {
-    auto cycle = daemon::build_motion_cycle(cfg);
-    cycle->activate();
-    ScriptedTask task(*cycle);
-    task.samples.reserve(6000);
-    task.last_cycle = 5500;
     GroupCommand m = command(GroupCommand::Type::kMove, 3);
     m.axis_mask = 0x1;
     m.target_rad[0] = 0.5;
     m.shape = shape;
     m.velocity_limit_rad_s = 0.2;  // well below the axis's 3 rad/s
-    task.script = {{10, command(GroupCommand::Type::kEnable)}, {300, m}};
-    run(cfg, task, *cycle);
+    const ScriptRun run = play(cfg, {{10, command(GroupCommand::Type::kEnable)}, {300, m}}, 5500);
+    const ScriptedTask& task = *run.task;
 
     EXPECT_TRUE(rejections(task).empty());
     double peak = 0.0;
@@ -176,11 +177,6 @@ TEST(GroupMotionCommands, SetLawOnlyWhileDisabled) {
   config::Config cfg = default_without_program();
   cfg.groups[0].ctc.gains = {{30.0, 1.0}, {30.0, 1.0}};  // computed torque prepared beside PID
   ASSERT_EQ(daemon::prepared_laws(cfg, cfg.groups[0]), (std::vector<std::string>{"pid", "ctc"}));
-  auto cycle = daemon::build_motion_cycle(cfg);
-  cycle->activate();
-  ScriptedTask task(*cycle);
-  task.samples.reserve(5000);
-  task.last_cycle = 3500;
   GroupCommand to_ctc = command(GroupCommand::Type::kSetLaw, 1);
   to_ctc.law_index = 1;
   GroupCommand to_ctc_again = to_ctc;
@@ -188,13 +184,15 @@ TEST(GroupMotionCommands, SetLawOnlyWhileDisabled) {
   GroupCommand move = command(GroupCommand::Type::kMove, 3);
   move.axis_mask = 0x3;
   move.target_rad = {0.4, -0.4};
-  task.script = {{10, command(GroupCommand::Type::kEnable)},
-                 {300, to_ctc},  // enabled: refused
-                 {400, command(GroupCommand::Type::kDisable)},
-                 {1500, to_ctc_again},  // disabled: taken
-                 {1600, command(GroupCommand::Type::kEnable)},
-                 {2000, move}};
-  run(cfg, task, *cycle);
+  const ScriptRun run = play(cfg,
+                             {{10, command(GroupCommand::Type::kEnable)},
+                              {300, to_ctc},  // enabled: refused
+                              {400, command(GroupCommand::Type::kDisable)},
+                              {1500, to_ctc_again},  // disabled: taken
+                              {1600, command(GroupCommand::Type::kEnable)},
+                              {2000, move}},
+                             3500);
+  const ScriptedTask& task = *run.task;
 
   const auto r = rejections(task);
   ASSERT_EQ(r.size(), 1u);
