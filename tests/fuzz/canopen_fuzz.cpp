@@ -21,21 +21,13 @@
 #include "drivers/canopen/pdo_mapping.hpp"
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/canopen/sdo_server.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
 
 namespace co = motion::drivers::canopen;
 
 namespace {
 
 constexpr std::uint8_t kNode = 5;
-
-// A broken invariant names itself before the abort that libFuzzer reports.
-#define check(ok)                                                            \
-  do {                                                                       \
-    if (!(ok)) {                                                             \
-      std::fprintf(stderr, "invariant broken at line %d: %s\n", __LINE__, #ok); \
-      std::abort();                                                          \
-    }                                                                        \
-  } while (false)
 
 // A small object dictionary: an expedited object, a long (segmented) one, a read-only one.
 class Dictionary final : public co::ObjectAccess {

@@ -16,19 +16,11 @@
 #include <vector>
 
 #include "dds/command_validation.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
 
 namespace dds = motion::dds;
 
 namespace {
-
-// A broken invariant names itself before the abort that libFuzzer reports.
-#define check(ok)                                                            \
-  do {                                                                       \
-    if (!(ok)) {                                                             \
-      std::fprintf(stderr, "invariant broken at line %d: %s\n", __LINE__, #ok); \
-      std::abort();                                                          \
-    }                                                                        \
-  } while (false)
 
 class Reader {
  public:
