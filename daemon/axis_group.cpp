@@ -505,7 +505,7 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::Ev
     start_stop(GroupState::kFault, events);
   }
   if (timing.overrun_limit_reached) {
-    fault_stop(EventCode::kOverrunLimit, -1, timing.consecutive_overruns, 0.0, events);
+    fault_stop(EventCode::kOverrunLimit, -1, timing.consecutive_overruns, timing.overrun_limit, events);
   }
 
   switch (state_) {

@@ -26,6 +26,7 @@ void CycleLoop::run() noexcept {
     timing.work_start = work_start;
 
     timing.consecutive_overruns = consecutive;
+    timing.overrun_limit = config_.overrun_limit;
     timing.overrun_limit_reached = consecutive >= config_.overrun_limit && config_.overrun_limit > 0;
     if (timing.overrun_limit_reached && limit_reported) {
       timing.overrun_limit_reached = false;  // reported once per streak; the task latches it

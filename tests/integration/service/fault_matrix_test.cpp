@@ -183,7 +183,10 @@ TEST(FaultMatrix, Row9OverrunsBelowTheLimitWarnTheLimitStopsTheGroup) {
   std::size_t warnings = 0;
   std::optional<rt::Event> limit;
   for (const auto& x : events) {
-    if (x.code == EventCode::kOverrun) ++warnings;
+    if (x.code == EventCode::kOverrun) {
+      ++warnings;
+      EXPECT_EQ(x.limit, static_cast<double>(loop_config(cfg, 0).overrun_limit)) << "the warning names the configured limit";
+    }
     if (x.code == EventCode::kOverrunLimit && !limit) limit = x;
     if (x.code == EventCode::kOverrunLimit || x.severity == rt::Severity::kFault) {
       EXPECT_GE(x.cycle, 3600u) << "the short streak must not stop the group";
@@ -193,6 +196,7 @@ TEST(FaultMatrix, Row9OverrunsBelowTheLimitWarnTheLimitStopsTheGroup) {
   ASSERT_TRUE(limit);
   // The 4th late cycle in a row is 3603; the cycle after it sees the limit and stops the group.
   EXPECT_EQ(limit->cycle, 3604u);
+  EXPECT_EQ(limit->value, limit->limit);
   bool stopped_at_limit = false;
   for (const auto& x : events) {
     stopped_at_limit = stopped_at_limit || (x.code == EventCode::kStateChange && x.cycle == 3604 &&
