@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
+
 #include "control/flexible/flexible_plant.hpp"
 #include "control/models/two_link_arm.hpp"
 #include "control/plants/rigid_plant.hpp"
@@ -12,25 +14,58 @@
 namespace motion::control {
 namespace {
 
-TEST(FlexibleTwoLinkPlant, ConservesEnergyWithoutInputOrDamping) {
+/// Highest natural frequency of the arm linearised at q: the generalised eigenproblem of
+/// M = diag(B(q), J) and the spring coupling [K −K; −K K] (rad/s).
+double fastest_mode_rad_s(const ElasticArm& arm, const Vec2& q) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero(), kk = Eigen::Matrix4d::Zero();
+  m.topLeftCorner<2, 2>() = arm.inertia(q);
+  m.bottomRightCorner<2, 2>() = arm.rotor_inertia();
+  const Mat2& k = arm.stiffness();
+  kk << k, -k, -k, k;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d> modes(kk, m, Eigen::EigenvaluesOnly);
+  return std::sqrt(modes.eigenvalues().maxCoeff());
+}
+
+/// Two draws in a defined order (a constructor's arguments have none).
+Vec2 draw(std::mt19937& rng, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  const double a = u(rng);
+  return {a, u(rng)};
+}
+
+TEST(FlexibleTwoLinkPlant, ConservesEnergyWithinRk4sBoundWithoutInputOrDamping) {
   for (double k : {200.0, 1000.0, 10000.0}) {
     ElasticArmParams p;
     p.k1 = p.k2 = k;
-    FlexibleTwoLinkPlant plant(p);
+    const double h = 1e-4;  // the plant's RK4 substep
+    FlexibleTwoLinkPlant plant(p, h);
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const Vec2 q0(u(rng), u(rng));
-    plant.set_state(q0, Vec2(2.0 * u(rng), 2.0 * u(rng)), q0 + Vec2(0.05 * u(rng), 0.05 * u(rng)),
-                    Vec2(2.0 * u(rng), 2.0 * u(rng)));
+    const Vec2 q0 = draw(rng, 1.0), qd0 = draw(rng, 2.0);
+    const Vec2 theta0 = q0 + draw(rng, 0.05), theta_d0 = draw(rng, 2.0);
+    plant.set_state(q0, qd0, theta0, theta_d0);
     const double e0 = plant.energy();
     JointVector zero = JointVector::Zero(2);
+    const int calls = 3000;  // 3 s in 1 ms calls
     double worst = 0.0;
-    for (int i = 0; i < 3000; ++i) {  // 3 s in 1 ms calls, 10 RK4 substeps each
+    for (int i = 0; i < calls; ++i) {
       plant.step(1e-3, zero);
       worst = std::max(worst, std::abs(plant.energy() - e0));
     }
-    // RK4's energy error is O(h⁴); with h = 0.1 ms it must stay far below a micro-joule per joule.
-    EXPECT_LT(worst, 1e-6 * std::max(1.0, std::abs(e0))) << "K = " << k;
+    // On an oscillator of frequency ω, one RK4 step of h multiplies the energy by
+    // |R(iωh)|² = 1 − (ωh)⁶/72 + (ωh)⁸/576. The bound lets every joule drift at the rate of the
+    // fastest linearised mode, with a factor 3 for the nonlinear coupling and the mode's change
+    // with the configuration. The energy scale is the kinetic plus spring energy (what the
+    // modes carry) plus |e0| (gravity's part, and its sign).
+    const ElasticArm& arm = plant.model();
+    const Vec2 deflection = theta0 - q0;
+    const double carried = 0.5 * qd0.dot(arm.inertia(q0) * qd0) + 0.5 * theta_d0.dot(arm.rotor_inertia() * theta_d0) +
+                           0.5 * deflection.dot(arm.stiffness() * deflection);
+    const double theta = fastest_mode_rad_s(arm, q0) * h;
+    const double steps = calls * 1e-3 / h;
+    const double bound = 3.0 * steps * std::pow(theta, 6) / 72.0 * (carried + std::abs(e0));
+    EXPECT_LT(worst, bound) << "K = " << k;
+    // And the integrator really is that good: the bound is well below the energy itself.
+    EXPECT_LT(bound, 1e-3 * (carried + std::abs(e0))) << "K = " << k;
   }
 }
 
