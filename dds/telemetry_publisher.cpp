@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -46,7 +47,17 @@ struct TelemetryPublisher::Impl {
   msg::StateBatch batch;
   msg::CycleSample scratch;
   sensor_msgs::msg::dds_::JointState_ joint_state;
-  PublisherCounters counters;
+  PublisherCounters counters;  // the publishing thread's own
+  // A copy for any other thread (counters()), renewed when a publishing call returns.
+  mutable std::mutex shared_mutex;
+  PublisherCounters shared;
+  struct ShareOnExit {
+    Impl& m;
+    ~ShareOnExit() {
+      const std::lock_guard<std::mutex> lock(m.shared_mutex);
+      m.shared = m.counters;
+    }
+  };
   bool have_last_cycle = false;
   std::uint64_t last_cycle = 0;
   std::uint64_t decimation_phase = 0;
@@ -137,6 +148,7 @@ TelemetryPublisher::~TelemetryPublisher() {
 
 void TelemetryPublisher::publish_cycle(const CycleTelemetry& cycle) {
   Impl& m = *impl_;
+  const Impl::ShareOnExit share{m};
   ++m.counters.cycles_seen;
   if (m.have_last_cycle && cycle.cycle > m.last_cycle + 1) m.counters.cycle_gaps += cycle.cycle - m.last_cycle - 1;
   m.have_last_cycle = true;
@@ -157,9 +169,13 @@ void TelemetryPublisher::publish_cycle(const CycleTelemetry& cycle) {
   }
 }
 
-void TelemetryPublisher::flush() { impl_->write_batch(); }
+void TelemetryPublisher::flush() {
+  const Impl::ShareOnExit share{*impl_};
+  impl_->write_batch();
+}
 
 void TelemetryPublisher::publish_event(const rt::Event& event) {
+  const Impl::ShareOnExit share{*impl_};
   msg::Event wire = to_wire(event);
   if (impl_->events->write(&wire)) {
     ++impl_->counters.events;
@@ -178,6 +194,7 @@ bool TelemetryPublisher::stats_due(rt::Nanos now) noexcept {
 
 void TelemetryPublisher::publish_stats(const StatsReport& report, const CommandCounters& commands) {
   Impl& m = *impl_;
+  const Impl::ShareOnExit share{m};
   msg::Stats s;
   s.stamp_ns(report.stamp);
   s.period_ns(report.period != 0 ? report.period : m.period);
@@ -215,7 +232,10 @@ void TelemetryPublisher::publish_stats(const StatsReport& report, const CommandC
   if (m.stats->write(&s)) ++m.counters.stats;
 }
 
-PublisherCounters TelemetryPublisher::counters() const noexcept { return impl_->counters; }
+PublisherCounters TelemetryPublisher::counters() const noexcept {
+  const std::lock_guard<std::mutex> lock(impl_->shared_mutex);
+  return impl_->shared;
+}
 
 int TelemetryPublisher::state_readers() const {
   fdds::PublicationMatchedStatus status;

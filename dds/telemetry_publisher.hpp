@@ -43,6 +43,7 @@ class TelemetryPublisher {
   /// motiond/stats: the daemon's report plus this publisher's and the command side's counters.
   void publish_stats(const StatsReport& report, const CommandCounters& commands);
 
+  /// Safe from any thread: the counters as the last publishing call left them.
   PublisherCounters counters() const noexcept;
 
   /// Readers currently matched on motiond/state (for logs and tests).
