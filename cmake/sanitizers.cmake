@@ -10,3 +10,10 @@ if(MOTION_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# MOTION_SANITIZED: a sanitizer runtime owns the allocator (the allocation trap listens to its
+# hooks) and the build is for the suites only, so the package is left to the plain build.
+if(MOTION_SANITIZE_ADDRESS OR MOTION_SANITIZE_THREAD OR MOTION_FUZZ)
+  set(MOTION_SANITIZED ON)
+else()
+  set(MOTION_SANITIZED OFF)
+endif()

@@ -1,5 +1,8 @@
 #include "dds/participant.hpp"
 
+#include <pthread.h>
+#include <time.h>
+
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -12,6 +15,48 @@
 #include <fastrtps/config.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "rt/sanitizer.hpp"
+
+#if MOTION_ASAN
+// Two findings inside Fast DDS 2.9 (Debian 12), in the programs that use it (this file is in
+// each of them); every other check stays on:
+// - RTPSReader's destructor frees a member with a sized delete of the wrong type, so ASan reports
+//   new-delete-type-mismatch at every reader teardown: that check is off.
+// - PKIDH::begin_handshake_reply leaks its OpenSSL objects when it refuses a peer's identity.
+//   motiond never calls OpenSSL itself, so leaks allocated inside libcrypto are suppressed.
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+extern "C" const char* __lsan_default_suppressions() { return "leak:libcrypto.so\n"; }
+#endif
+
+#if MOTION_TSAN
+// Fast DDS's timed mutexes lock with pthread_mutex_clocklock, which ThreadSanitizer 14 does not
+// intercept: it would see their unlocks without the locks and lose every order they make. In the
+// TSan build this definition stands in for glibc's and takes the lock through
+// pthread_mutex_timedlock, which it does intercept, with the deadline moved to CLOCK_REALTIME.
+extern "C" int pthread_mutex_clocklock(pthread_mutex_t* __restrict mutex, clockid_t clock,
+                                       const timespec* __restrict deadline) noexcept {
+  if (clock == CLOCK_REALTIME) return pthread_mutex_timedlock(mutex, deadline);
+  timespec now{}, wall{};
+  clock_gettime(clock, &now);
+  clock_gettime(CLOCK_REALTIME, &wall);
+  constexpr long long kNs = 1'000'000'000;
+  const long long at = (deadline->tv_sec - now.tv_sec + wall.tv_sec) * kNs + (deadline->tv_nsec - now.tv_nsec + wall.tv_nsec);
+  const timespec wall_deadline{static_cast<time_t>(at / kNs), static_cast<long>(at % kNs)};
+  return pthread_mutex_timedlock(mutex, &wall_deadline);
+}
+
+// Seen that way, two more findings are the library's own and set aside:
+// - its discovery (PDP and EDP) takes its own mutexes in both orders: lock-order inversions in
+//   reports with a Fast DDS frame are off. None of the reports before this suppression involved
+//   a mutex of motiond's.
+// - a writer serialises into a pooled payload that an in-process reader has just read from; the
+//   pool hands it back through reference counts in uninstrumented code, so TSan sees no order.
+extern "C" const char* __tsan_default_suppressions() {
+  return "deadlock:libfastrtps.so\n"
+         "race:eprosima::fastdds::dds::DataWriterImpl::perform_create_new_change\n";
+}
+#endif
 
 namespace motion::dds {
 

@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# motion_suites builds what the unit and integration labels run (every GoogleTest executable,
+# motiond, motionctl, motion-sim) and nothing else: what a sanitizer build needs.
+add_custom_target(motion_suites)
+
 # motion_test(<name> LABELS <label> SOURCES <files...> LIBS <targets...>)
 # One GoogleTest executable in build/bin, registered with ctest test by test under its label.
 # Every test has a time limit: a hang fails that test in two minutes instead of stalling the run.
@@ -9,6 +13,7 @@ function(motion_test name)
   add_executable(${name} ${MT_SOURCES})
   target_link_libraries(${name} PRIVATE ${MT_LIBS} GTest::gtest GTest::gtest_main motion_warnings)
   gtest_discover_tests(${name} PROPERTIES LABELS ${MT_LABELS} TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+  add_dependencies(motion_suites ${name})
 endfunction()
 
 add_subdirectory(support)

@@ -1,9 +1,6 @@
-# The allocation trap replaces the process's allocator, which the sanitizer runtimes own.
-if(NOT MOTION_SANITIZE_ADDRESS AND NOT MOTION_SANITIZE_THREAD)
-  motion_test(cycle_allocation_test LABELS integration
-    SOURCES cycle_allocation_test.cpp
-    LIBS motion_daemon motion_alloc_trap)
-endif()
+motion_test(cycle_allocation_test LABELS integration
+  SOURCES cycle_allocation_test.cpp
+  LIBS motion_daemon motion_alloc_trap)
 
 motion_test(motiond_cli_test LABELS integration
   SOURCES motiond_cli_test.cpp

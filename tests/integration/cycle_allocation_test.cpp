@@ -1,5 +1,6 @@
 // FAULTS.md row 15: the whole cycle (simulated bus, safety, trajectory, law, limits, rings)
-// runs 10⁶ cycles on simulated time with zero heap allocations, counted by the trap.
+// runs 10⁶ cycles on simulated time with zero heap allocations, counted by the trap. A
+// sanitizer build, whose runtime costs tens of times more per cycle, runs 10⁵.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,18 +8,21 @@
 #include "config/loader.hpp"
 #include "daemon/assembly.hpp"
 #include "rt/clock.hpp"
+#include "rt/sanitizer.hpp"
 #include "tests/support/alloc_trap.hpp"
 
 namespace motion {
 namespace {
 
-TEST(CycleAllocation, MillionCyclesWithoutHeapUse) {
+constexpr std::uint64_t kCycles = (MOTION_ASAN || MOTION_TSAN) ? 100'000 : 1'000'000;
+
+TEST(CycleAllocation, LongRunWithoutHeapUse) {
   const config::Config cfg = config::load_embedded_default();
   auto cycle = daemon::build_motion_cycle(cfg);
   cycle->activate();
   rt::SimClock clock;
   rt::LoopConfig loop_cfg = daemon::loop_config(cfg, 0.0);
-  loop_cfg.shutdown_after_cycles = 1'000'000;
+  loop_cfg.shutdown_after_cycles = kCycles;
   rt::CycleLoop loop(clock, loop_cfg, *cycle);
 
   std::uint64_t allocations = 0;
@@ -28,7 +32,7 @@ TEST(CycleAllocation, MillionCyclesWithoutHeapUse) {
     allocations = test::alloc_trap_count();
   }
   EXPECT_EQ(allocations, 0u);
-  EXPECT_GE(loop.stats().cycles, 1'000'000u);
+  EXPECT_GE(loop.stats().cycles, kCycles);
   // The run was real work: the group tracked its program and finished its clean stop.
   EXPECT_EQ(cycle->group(0).state(), daemon::GroupState::kFinished);
   for (std::size_t i = 0; i < 2; ++i) {

@@ -5,13 +5,11 @@
 #include <cstdlib>
 #include <new>
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
+#include "rt/sanitizer.hpp"
+
+// Under ASan or TSan the sanitizer runtime owns the allocator, so the trap listens to its malloc
+// hook instead of replacing the entry points; the counting is the same either way.
+#define MOTION_ALLOC_TRAP_HOOKED (MOTION_ASAN || MOTION_TSAN)
 
 namespace {
 
@@ -21,11 +19,6 @@ std::atomic<std::uint64_t> counted{0};
 
 inline void note() noexcept {
   if (armed) counted.fetch_add(1, std::memory_order_relaxed);  // a counter, no ordering needed
-}
-
-void* aligned(std::size_t alignment, std::size_t size) {
-  note();
-  return __libc_memalign(alignment, size);
 }
 
 }  // namespace
@@ -45,6 +38,40 @@ std::uint64_t disarm_alloc_trap() noexcept {
 std::uint64_t alloc_trap_count() noexcept { return counted.load(std::memory_order_relaxed); }
 
 }  // namespace motion::test
+
+#if MOTION_ALLOC_TRAP_HOOKED
+
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
+                                                         void (*)(const volatile void*));
+
+namespace {
+
+void on_malloc(const volatile void*, std::size_t) { note(); }
+void on_free(const volatile void*) {}
+
+// Installed before main, so every allocation of the test is seen.
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+
+}  // namespace
+
+#else
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+
+void* aligned(std::size_t alignment, std::size_t size) {
+  note();
+  return __libc_memalign(alignment, size);
+}
+
+}  // namespace
 
 extern "C" {
 void* malloc(std::size_t size) {
@@ -86,3 +113,5 @@ void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+
+#endif  // MOTION_ALLOC_TRAP_HOOKED

@@ -9,9 +9,12 @@ motion_test(sd_notify_test LABELS integration
 target_compile_definitions(sd_notify_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
 add_dependencies(sd_notify_test motiond)
 
-add_test(NAME deb_package
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(deb_package PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The package is made from the plain build; a sanitized one builds only the suites.
+if(NOT MOTION_SANITIZED)
+  add_test(NAME deb_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(deb_package PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 
 motion_test(fault_matrix_test LABELS integration
   SOURCES fault_matrix_test.cpp

@@ -8,9 +8,6 @@ motion_test(flight_recorder_test LABELS unit
   SOURCES flight_recorder_test.cpp
   LIBS motion_daemon)
 
-# The allocation trap replaces the process's allocator, which the sanitizer runtimes own.
-if(NOT MOTION_SANITIZE_ADDRESS AND NOT MOTION_SANITIZE_THREAD)
-  motion_test(flight_recorder_alloc_test LABELS unit
-    SOURCES flight_recorder_alloc_test.cpp
-    LIBS motion_daemon motion_alloc_trap)
-endif()
+motion_test(flight_recorder_alloc_test LABELS unit
+  SOURCES flight_recorder_alloc_test.cpp
+  LIBS motion_daemon motion_alloc_trap)
