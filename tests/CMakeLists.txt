@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# motion_suites builds what the unit and integration labels run (every GoogleTest executable,
+# motion_suites builds what the unit and integration labels run (their GoogleTest executables,
 # motiond, motionctl, motion-sim) and nothing else: what a sanitizer build needs.
 add_custom_target(motion_suites)
 
@@ -13,7 +13,9 @@ function(motion_test name)
   add_executable(${name} ${MT_SOURCES})
   target_link_libraries(${name} PRIVATE ${MT_LIBS} GTest::gtest GTest::gtest_main motion_warnings)
   gtest_discover_tests(${name} PROPERTIES LABELS ${MT_LABELS} TIMEOUT 120 DISCOVERY_TIMEOUT 60)
-  add_dependencies(motion_suites ${name})
+  if(MT_LABELS MATCHES "^(unit|integration)$")
+    add_dependencies(motion_suites ${name})
+  endif()
 endfunction()
 
 add_subdirectory(support)

@@ -1,11 +1,10 @@
-// The elastic-joint laws on the study's scenario: tracking on the stiff arm, and the physics the
-// comparison must show, each computed from runs; the gain rules against their closed forms;
-// and the real nonlinear loop against the poles the rules place.
+// The elastic-joint laws on the study's scenario: tracking on the stiff arm and the rigid law's
+// loss of stability on the soft one, computed from runs; the gain rules against their closed
+// forms; and the real nonlinear loop against the poles the rules place.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
-#include <map>
 
 #include <Eigen/Eigenvalues>
 
@@ -13,11 +12,10 @@
 #include "control/flexible/flexible_plant.hpp"
 #include "control/flexible/flexible_reference.hpp"
 #include "control/flexible/flexible_scenario.hpp"
+#include "tests/unit/control/flexible/flexible_runs.hpp"
 
 namespace motion::control {
 namespace {
-
-constexpr LawKind kFiveLaws[] = {LawKind::kSgc, LawKind::kSpm, LawKind::kPba, LawKind::kBcd, LawKind::kEgc};
 
 // Variance of each joint's reference over the same samples the MSE uses.
 Vec2 trajectory_variance(const ScenarioConfig& cfg) {
@@ -37,11 +35,6 @@ Vec2 trajectory_variance(const ScenarioConfig& cfg) {
   return sum_sq / count - (sum / count).cwiseAbs2();
 }
 
-ScenarioResult run(LawKind law, double k) {
-  ScenarioConfig cfg;
-  cfg.stiffness_nm_per_rad = k;
-  return run_scenario(law, cfg);
-}
 
 TEST(FlexibleLaws, EveryLawTracksTheStiffArm) {
   ScenarioConfig cfg;
@@ -65,51 +58,6 @@ TEST(FlexibleLaws, RigidComputedTorqueLosesStabilityOnTheSoftArm) {
   EXPECT_TRUE(run(LawKind::kRigidCtc, 1000.0).diverged);
   // The elastic laws do not, at the same stiffness and torque limit.
   for (LawKind law : kFiveLaws) EXPECT_FALSE(run(law, 200.0).diverged) << law_name(law);
-}
-
-class FlexibleStudy : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    for (LawKind law : kFiveLaws) {
-      for (double k : {200.0, 1000.0, 10000.0}) results_[{law, k}] = run(law, k);
-    }
-  }
-  static const ScenarioResult& at(LawKind law, double k) { return results_.at({law, k}); }
-  static std::map<std::pair<LawKind, double>, ScenarioResult> results_;
-};
-std::map<std::pair<LawKind, double>, ScenarioResult> FlexibleStudy::results_;
-
-TEST_F(FlexibleStudy, ErrorFallsAsStiffnessRises) {
-  // Below one count of a 19-bit encoder an error is not observable on the robot; there the exact
-  // laws sit at the sampling floor, which a stiffer joint (less filtering of the zero-order
-  // hold's ripple) raises. Above it the elastic error must fall with stiffness on both joints.
-  const double observable = std::pow(2.0 * M_PI / 524288.0, 2);
-  for (LawKind law : kFiveLaws) {
-    SCOPED_TRACE(law_name(law));
-    for (int j = 0; j < 2; ++j) {
-      if (std::max(at(law, 200.0).mse[j], at(law, 10000.0).mse[j]) < observable) continue;
-      EXPECT_GT(at(law, 200.0).mse[j], at(law, 10000.0).mse[j]) << "joint " << j + 1;
-    }
-    // Joint 1 carries the load and dominates; it and the total fall at every step.
-    EXPECT_GT(at(law, 200.0).mse[0], at(law, 1000.0).mse[0]);
-    EXPECT_GT(at(law, 1000.0).mse[0], at(law, 10000.0).mse[0]);
-    EXPECT_GT(at(law, 200.0).mse.sum(), at(law, 1000.0).mse.sum());
-    EXPECT_GT(at(law, 1000.0).mse.sum(), at(law, 10000.0).mse.sum());
-  }
-}
-
-TEST_F(FlexibleStudy, FullStateLawsBeatMotorSideOnlyLaws) {
-  for (double k : {200.0, 1000.0, 10000.0}) {
-    for (int j = 0; j < 2; ++j) {
-      const double full = std::max(at(LawKind::kPba, k).mse[j], at(LawKind::kBcd, k).mse[j]);
-      const double motor_only = std::min(at(LawKind::kSgc, k).mse[j], at(LawKind::kEgc, k).mse[j]);
-      EXPECT_LT(full, motor_only) << "K = " << k << " joint " << j + 1;
-    }
-  }
-}
-
-TEST_F(FlexibleStudy, NoLawReliesOnTorqueBeyondTheLimit) {
-  for (const auto& [key, r] : results_) EXPECT_LE(r.max_torque_nm, 200.0) << law_name(key.first);
 }
 
 // ---- gain rules against their closed forms --------------------------------------------------
