@@ -182,24 +182,32 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, drivers::EventSink& 
   }
 }
 
-void AxisGroup::read_feedback(const rt::CycleTiming& timing) noexcept {
+void AxisGroup::read_feedback() noexcept {
   const Eigen::Index n = params_.dof;
-  const double dt = rt::to_seconds(timing.period_ns);
-  const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params_.velocity_filter_hz * dt);
+  const double omega_c = 2.0 * std::numbers::pi * params_.velocity_filter_hz;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double q = feedback_[i]->position_rad;
+    const drivers::AxisFeedback& fb = *feedback_[i];
+    const double q = fb.position_rad;
     // A non-finite sample never enters the estimate: the last good one is held while
     // check_safety stops the group in this same cycle.
-    if (!std::isfinite(q) || !std::isfinite(feedback_[i]->velocity_rad_s)) continue;
+    if (!std::isfinite(q) || !std::isfinite(fb.velocity_rad_s)) continue;
     state_estimate_.position[i] = q;
-    if (have_previous_ && feedback_[i]->fresh) {
-      // Filtered difference: a first-order low-pass on (q_k − q_{k−1}) / T.
-      const double raw = (q - previous_position_[i]) / dt;
-      state_estimate_.velocity[i] += alpha * (raw - state_estimate_.velocity[i]);
+    // A stale sample is the last one again: nothing new to difference.
+    if (!fb.fresh) continue;
+    // Filtered difference over the time between the drive's own samples (their DC stamps), so
+    // the sample after a late or missed one is not taken for twice the speed: a first-order
+    // low-pass, exact for the interval h, on (q − q_prev) / h.
+    const std::size_t a = static_cast<std::size_t>(i);
+    const rt::Nanos elapsed = fb.sample_time_ns - previous_stamp_[a];
+    if (have_previous_[a] && elapsed > 0) {
+      const double h = rt::to_seconds(elapsed);
+      const double raw = (q - previous_position_[i]) / h;
+      state_estimate_.velocity[i] += (1.0 - std::exp(-omega_c * h)) * (raw - state_estimate_.velocity[i]);
     }
     previous_position_[i] = q;
+    previous_stamp_[a] = fb.sample_time_ns;
+    have_previous_[a] = true;
   }
-  have_previous_ = true;
 }
 
 bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
@@ -499,7 +507,7 @@ void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
 
 void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
   now_ = timing.t_k;
-  read_feedback(timing);
+  read_feedback();
   check_safety(timing, bus_fault, events);
   if (bus_fault && state_ != GroupState::kFault && state_ != GroupState::kFinished && state_ != GroupState::kShutdown) {
     start_stop(GroupState::kFault, events);

@@ -104,7 +104,7 @@ class AxisGroup {
  private:
   void set_state(GroupState next, drivers::EventSink& events) noexcept;
   void start_stop(GroupState after, drivers::EventSink& events) noexcept;
-  void read_feedback(const rt::CycleTiming& timing) noexcept;
+  void read_feedback() noexcept;
   bool check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
   void update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
   control::PlanStatus plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target, double duration_s,
@@ -157,10 +157,11 @@ class AxisGroup {
   control::JointLimits axis_limits_;  ///< each axis's own v, a, j
   control::JointReference reference_;
   control::JointState state_estimate_;
-  control::JointVector previous_position_;
+  control::JointVector previous_position_;  ///< each axis's last fresh sample and its stamp
+  std::array<rt::Nanos, drivers::kMaxAxes> previous_stamp_{};
+  std::array<bool, drivers::kMaxAxes> have_previous_{};
   control::JointVector tau_;
   control::JointVector torque_limit_;
-  bool have_previous_ = false;
 
   std::array<std::uint32_t, drivers::kMaxAxes> stale_cycles_{};
   std::array<bool, drivers::kMaxAxes> drive_faulted_{};

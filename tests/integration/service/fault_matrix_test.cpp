@@ -149,6 +149,24 @@ TEST(FaultMatrix, Row5StaleFeedbackFaultsAfterTheConfiguredCycles) {
   EXPECT_TRUE(stopping_for_fault(rig.sample(at + 2).state));
 }
 
+TEST(FaultMatrix, Row5ATolerableStaleSampleLeavesTheVelocityEstimateAlone) {
+  // The fresh sample after a stale one spans two periods; differenced over one it would read
+  // twice the speed, and the filter would pass most of that jump to the damping and to the
+  // velocity fault check. The estimate must move only as the motion itself does.
+  Rig rig(make_config());
+  moving(rig);
+  const std::uint64_t at = rig.k();
+  rig.bus().suppress_feedback(0, 1);
+  rig.run(6);
+  EXPECT_FALSE(rig.fault(EventCode::kFeedbackStale));
+  const double before = rig.sample(at - 1).velocity_rad_s[0];
+  ASSERT_GT(std::abs(before), 0.1);
+  for (std::uint64_t c = at; c < at + 6; ++c) {
+    const double ref_change = std::abs(rig.sample(c).reference_velocity_rad_s[0] - rig.sample(at - 1).reference_velocity_rad_s[0]);
+    EXPECT_LE(std::abs(rig.sample(c).velocity_rad_s[0] - before), ref_change + 0.05 * std::abs(before)) << "cycle " << c - at;
+  }
+}
+
 TEST(FaultMatrix, Row9OverrunsBelowTheLimitWarnTheLimitStopsTheGroup) {
   // The real loop on simulated time; the task's cycles are made 1.5 T long for a while.
   const config::Config cfg = make_config({{"overrun_limit: 10", "overrun_limit: 4"}});
