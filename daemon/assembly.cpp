@@ -11,7 +11,6 @@
 #include "drivers/sim/sim_bus.hpp"
 
 namespace motion::daemon {
-namespace {
 
 const config::AxisConfig& find_axis(const config::Config& c, const std::string& name) {
   for (const auto& a : c.axes) {
@@ -19,6 +18,23 @@ const config::AxisConfig& find_axis(const config::Config& c, const std::string& 
   }
   throw std::runtime_error("axis '" + name + "' is not defined");
 }
+
+control::JointLimits group_joint_limits(const config::Config& c, const config::GroupConfig& g) {
+  const auto n = static_cast<Eigen::Index>(g.axes.size());
+  control::JointLimits l;
+  l.velocity.resize(n);
+  l.acceleration.resize(n);
+  l.jerk.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& a = find_axis(c, g.axes[static_cast<std::size_t>(i)]);
+    l.velocity[i] = a.velocity_limit_rad_s;
+    l.acceleration[i] = a.acceleration_limit_rad_s2;
+    l.jerk[i] = a.jerk_limit_rad_s3;
+  }
+  return l;
+}
+
+namespace {
 
 std::unique_ptr<drivers::Bus> make_bus(const config::Config& c, const config::BusConfig& b) {
   if (b.backend == "canopen") return make_canopen_bus(c, b);

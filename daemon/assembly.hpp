@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "config/config.hpp"
+#include "control/trajectory/limits.hpp"
 #include "daemon/motion_cycle.hpp"
 #include "daemon/supervisor.hpp"
 #include "rt/cycle_loop.hpp"
@@ -29,6 +30,12 @@ Naming make_naming(const config::Config& config);
 /// the group's config gives (one set per axis) and whose model exists. set-law switches among
 /// them by index while the group is disabled.
 std::vector<std::string> prepared_laws(const config::Config& config, const config::GroupConfig& group);
+
+/// The axis a group names. Throws std::runtime_error if it is not defined.
+const config::AxisConfig& find_axis(const config::Config& config, const std::string& name);
+
+/// Each axis's velocity, acceleration and jerk limits, in group order.
+control::JointLimits group_joint_limits(const config::Config& config, const config::GroupConfig& group);
 
 /// Axis names of a group in group order, for reports.
 std::vector<std::string> group_axis_names(const config::Config& config, std::size_t group);

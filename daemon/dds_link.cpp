@@ -47,11 +47,9 @@ dds::MotiondDdsSetup make_setup(const config::Config& c) {
   s.period_ns = c.rt.period_us * rt::kNanosPerMicro;
   const config::GroupConfig& g = c.groups.front();
   for (const auto& name : g.axes) {
-    for (const auto& a : c.axes) {
-      if (a.name != name) continue;
-      s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
-                                   a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
-    }
+    const config::AxisConfig& a = find_axis(c, name);
+    s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
+                                 a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
   }
   s.validation.laws = prepared_laws(c, g);
   return s;
@@ -151,19 +149,8 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   };
   const config::GroupConfig& g = config.groups.front();
   axis_count_ = g.axes.size();
-  const auto n = static_cast<Eigen::Index>(axis_count_);
-  axis_limits_.velocity.resize(n);
-  axis_limits_.acceleration.resize(n);
-  axis_limits_.jerk.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (const auto& a : config.axes) {
-      if (a.name != g.axes[static_cast<std::size_t>(i)]) continue;
-      axis_limits_.velocity[i] = a.velocity_limit_rad_s;
-      axis_limits_.acceleration[i] = a.acceleration_limit_rad_s2;
-      axis_limits_.jerk[i] = a.jerk_limit_rad_s3;
-    }
-  }
-  last_reference_.setZero(n);
+  axis_limits_ = group_joint_limits(config, g);
+  last_reference_.setZero(static_cast<Eigen::Index>(axis_count_));
   scratch_ = std::make_unique<control::PlannedMotion>();
   dds::MotiondDdsSetup setup = make_setup(config);
   setup.validation.motion_check = [this](const dds::Command& c) { return check_motion(c); };
