@@ -74,9 +74,18 @@ NumberParse parse_double(std::string_view s, double& out) {
   return NumberParse::kOk;
 }
 
+/// YAML 1.2's core schema: decimal with an optional sign, 0x hexadecimal (COB-IDs, object
+/// indices) and 0o octal, both unsigned.
 NumberParse parse_integer(std::string_view s, std::int64_t& out) {
-  if (!strip_plus(s)) return NumberParse::kNotANumber;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  int base = 10;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'o')) {
+    base = s[1] == 'x' ? 16 : 8;
+    s.remove_prefix(2);
+    if (s.front() == '-' || s.front() == '+') return NumberParse::kNotANumber;
+  } else if (!strip_plus(s)) {
+    return NumberParse::kNotANumber;
+  }
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out, base);
   if (ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
   if (ec != std::errc{} || end != s.data() + s.size()) return NumberParse::kNotANumber;
   return NumberParse::kOk;

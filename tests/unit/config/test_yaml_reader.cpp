@@ -53,6 +53,18 @@ TEST(MapReader, ReadsANewSection) {
   EXPECT_TRUE(r.transport.secure);
 }
 
+TEST(MapReader, IntegersInHexadecimalAndOctalAsYamlsCoreSchemaWritesThem) {
+  EXPECT_EQ(read("dds:\n  domain: 0x1f\n").transport.domain, 31);
+  EXPECT_EQ(read("dds:\n  domain: 0o17\n").transport.domain, 15);
+  EXPECT_EQ(read("dds:\n  domain: +12\n").transport.domain, 12);
+  for (const char* bad : {"0x", "0x-5", "0x+5", "0xg", "0o8", "0X1f", "1f"}) {
+    const Result r = read(std::string("dds:\n  domain: ") + bad + "\n");
+    ASSERT_EQ(r.errors.size(), 1U) << bad;
+    EXPECT_EQ(r.errors[0].key, "dds.domain") << bad;
+    EXPECT_EQ(r.transport.domain, 0) << bad;
+  }
+}
+
 TEST(MapReader, AnAbsentOptionalSectionKeepsDefaults) {
   const Result r = read("other: 1\n");
   EXPECT_FALSE(r.present);
