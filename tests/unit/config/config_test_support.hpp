@@ -90,6 +90,18 @@ inline std::vector<ConfigError> errors_of(const std::string& yaml,
   return {};
 }
 
+/// A case's edit as one printable line, for the test's name (the value index otherwise shows as
+/// raw bytes): line breaks and tabs spelled out.
+inline std::string one_line(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else out += c;
+  }
+  return out;
+}
+
 inline std::string dump(const std::vector<ConfigError>& errors) {
   std::string out;
   for (const auto& e : errors) out += e.to_string() + "\n";

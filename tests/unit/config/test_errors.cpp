@@ -30,6 +30,7 @@ struct SyntaxCase {
   const char* to;
   const char* culprit;  ///< the character the parser stops at
 };
+void PrintTo(const SyntaxCase& c, std::ostream* os) { *os << test::one_line(c.to); }
 
 class SyntaxError : public ::testing::TestWithParam<SyntaxCase> {};
 
@@ -158,6 +159,7 @@ struct TypeCase {
   const char* key;
   const char* reason;
 };
+void PrintTo(const TypeCase& c, std::ostream* os) { *os << c.key << " = " << test::one_line(c.to); }
 
 class WrongType : public ::testing::TestWithParam<TypeCase> {};
 

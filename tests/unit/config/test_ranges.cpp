@@ -19,6 +19,7 @@ struct RangeCase {
   const char* reason;
   int occurrence = 0;  ///< of the anchor, when the key repeats across list items
 };
+void PrintTo(const RangeCase& c, std::ostream* os) { *os << c.key << " = " << c.value; }
 
 class OutOfRange : public ::testing::TestWithParam<RangeCase> {};
 
@@ -92,6 +93,10 @@ struct AcceptCase {
   const char* from2 = nullptr;  ///< a second edit, when a bound needs a related value moved
   const char* to2 = nullptr;
 };
+void PrintTo(const AcceptCase& c, std::ostream* os) {
+  *os << test::one_line(c.to);
+  if (c.to2 != nullptr) *os << ", " << test::one_line(c.to2);
+}
 
 class InRange : public ::testing::TestWithParam<AcceptCase> {};
 

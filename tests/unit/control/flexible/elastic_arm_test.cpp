@@ -93,7 +93,9 @@ TEST(ElasticArm, InertiaDotMinusTwoCoriolisIsSkewSymmetric) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (int trial = 0; trial < 500; ++trial) {
-    const Vec2 q(u(rng), u(rng)), qd(u(rng), u(rng));
+    Vec2 q, qd;
+    q << u(rng), u(rng);  // the comma operator draws in order; a constructor's arguments do not
+    qd << u(rng), u(rng);
     const Mat2 n = arm.inertia_dot(q, qd) - 2.0 * arm.coriolis_matrix(q, qd);
     EXPECT_NEAR((n + n.transpose()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   }
@@ -116,9 +118,12 @@ TEST(ElasticArm, LinkDerivativesFromStateMatchTheIntegratedPlant) {
     const ElasticArm& arm = plant.model();
     std::mt19937 rng(static_cast<unsigned>(k));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const Vec2 q0(u(rng), u(rng));
-    const Vec2 defl(0.05 * u(rng), 0.05 * u(rng));
-    plant.set_state(q0, Vec2(u(rng), u(rng)), q0 + defl, Vec2(u(rng), u(rng)));
+    Vec2 q0, defl, qd0, theta_d0;  // drawn in order (<< sequences them; arguments would not be)
+    q0 << u(rng), u(rng);
+    defl << 0.05 * u(rng), 0.05 * u(rng);
+    qd0 << u(rng), u(rng);
+    theta_d0 << u(rng), u(rng);
+    plant.set_state(q0, qd0, q0 + defl, theta_d0);
     JointVector tau(2);
     tau << 30.0 * u(rng), 2.0 * u(rng);
     const Vec2 tau2(tau[0], tau[1]);
