@@ -52,14 +52,7 @@ LawStatus AdaptiveCtcController::update(const JointReference& ref, const JointSt
     tau.setZero();
     return LawStatus::kNonFinite;
   }
-  for (Eigen::Index i = 0; i < n_; ++i) {
-    const double lambda = config_.axis[i].lambda_rad_s;
-    const double e = ref.position[i] - state.position[i];
-    const double ed = ref.velocity[i] - state.velocity[i];
-    r_[i] = ed + lambda * e;
-    v_[i] = ref.velocity[i] + lambda * e;
-    a_[i] = ref.acceleration[i] + lambda * ed;
-  }
+  sliding_reference(config_.axis, n_, ref, state, r_, v_, a_);
   regressor_.compute(state.position, state.velocity, v_, a_, y_, known_);
   tau = known_;
   tau.noalias() += y_ * pi_;

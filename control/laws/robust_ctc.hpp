@@ -3,14 +3,9 @@
 #include "control/laws/controller.hpp"
 #include "control/laws/friction_feedforward.hpp"
 #include "control/laws/regressor.hpp"
+#include "control/laws/sliding_reference.hpp"
 
 namespace motion::control {
-
-/// Sliding-variable gains of one axis: r = ė + Λ e, and the damping K on r.
-struct PassivityAxisGains {
-  double lambda_rad_s = 10.0;  ///< Λ > 0: the error decays as e^{−Λt} once r = 0
-  double k_nm_s = 50.0;        ///< K > 0 (N m s / rad)
-};
 
 struct RobustCtcConfig {
   PassivityAxisGains axis[kMaxJoints];
