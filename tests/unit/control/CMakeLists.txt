@@ -43,3 +43,7 @@ target_compile_definitions(control_alloc_test PRIVATE MOTION_ROBOTS_DIR="${PROJE
 add_test(NAME motion_sim_tracking_claims COMMAND motion-sim tracking --duration 6)
 set_tests_properties(motion_sim_tracking_claims PROPERTIES LABELS "unit;sim")
 add_dependencies(motion_suites motion-sim)
+
+motion_test(environment_test LABELS unit
+  SOURCES contact_plane_test.cpp
+  LIBS motion_control)
