@@ -4,5 +4,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 target_link_libraries(motion_daemon PUBLIC PkgConfig::LIBSYSTEMD)
 
-add_executable(motiond main.cpp)
+add_executable(motiond service/main.cpp)
 target_link_libraries(motiond PRIVATE motion_daemon CLI11::CLI11 motion_warnings)

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
+#include "daemon/assembly/assembly.hpp"
 #include "rt/clock.hpp"
 #include "rt/sanitizer.hpp"
 #include "tests/support/alloc_trap.hpp"

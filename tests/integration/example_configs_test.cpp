@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/config_checks.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/config_checks.hpp"
 #include "rt/clock.hpp"
 
 namespace motion {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
+#include "daemon/assembly/assembly.hpp"
 #include "rt/clock.hpp"
 #include "tests/integration/scripted_task.hpp"
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "daemon/motion_cycle.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 #include "rt/cycle_loop.hpp"
 
 namespace motion::test {

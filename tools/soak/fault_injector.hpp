@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "daemon/motion_cycle.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 #include "drivers/sim/sim_bus.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle_loop.hpp"

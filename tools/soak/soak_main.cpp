@@ -19,9 +19,9 @@
 #include <spdlog/spdlog.h>
 
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/service_link.hpp"
-#include "daemon/supervisor.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/service/service_link.hpp"
+#include "daemon/service/supervisor.hpp"
 #include "rt/clock.hpp"
 #include "rt/rt_setup.hpp"
 #include "tools/soak/fault_injector.hpp"

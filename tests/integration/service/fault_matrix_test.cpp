@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/motion_cycle.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 #include "drivers/sim/sim_bus.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle_loop.hpp"

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "config/loader.hpp"
-#include "daemon/canopen_factory.hpp"
-#include "daemon/config_checks.hpp"
+#include "daemon/assembly/canopen_factory.hpp"
+#include "daemon/assembly/config_checks.hpp"
 #include "drivers/canopen/bus_load.hpp"
 #include "drivers/canopen/canopen_bus.hpp"
 #include "tests/unit/config/config_test_support.hpp"

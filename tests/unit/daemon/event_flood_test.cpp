@@ -5,7 +5,7 @@
 #include <atomic>
 #include <thread>
 
-#include "daemon/event_queue.hpp"
+#include "daemon/cycle/event_queue.hpp"
 
 namespace motion::daemon {
 namespace {

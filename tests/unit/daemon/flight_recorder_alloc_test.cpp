@@ -1,7 +1,7 @@
 // The flight recorder's RT side allocates nothing (the allocation trap counts every heap call).
 #include <gtest/gtest.h>
 
-#include "daemon/flight_recorder.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
 #include "tests/support/alloc_trap.hpp"
 
 namespace motion::daemon {

@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
-#include "daemon/fault_dump.hpp"
-#include "daemon/flight_recorder.hpp"
+#include "daemon/service/fault_dump.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
 
 namespace motion::daemon {
 namespace {

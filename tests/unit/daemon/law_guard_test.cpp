@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "daemon/axis_group.hpp"
-#include "daemon/event_queue.hpp"
+#include "daemon/cycle/axis_group.hpp"
+#include "daemon/cycle/event_queue.hpp"
 #include "drivers/cia402/drive_state.hpp"
 
 namespace motion::daemon {

@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "daemon/rt_self_check.hpp"
+#include "daemon/service/rt_self_check.hpp"
 
 namespace motion::daemon {
 namespace {

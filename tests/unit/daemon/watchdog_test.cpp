@@ -2,7 +2,7 @@
 // counter moved since the last one.
 #include <gtest/gtest.h>
 
-#include "daemon/watchdog.hpp"
+#include "daemon/service/watchdog.hpp"
 
 namespace motion::daemon {
 namespace {

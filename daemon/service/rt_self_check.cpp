@@ -1,4 +1,4 @@
-#include "daemon/rt_self_check.hpp"
+#include "daemon/service/rt_self_check.hpp"
 
 #include <sys/resource.h>
 #include <sys/utsname.h>

@@ -1,13 +1,13 @@
-#include "daemon/assembly.hpp"
+#include "daemon/assembly/assembly.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "control/models/independent_axes.hpp"
-#include "daemon/canopen_factory.hpp"
-#include "daemon/law_factory.hpp"
-#include "daemon/plant_factory.hpp"
+#include "daemon/assembly/canopen_factory.hpp"
+#include "daemon/assembly/law_factory.hpp"
+#include "daemon/assembly/plant_factory.hpp"
 #include "drivers/sim/sim_bus.hpp"
 
 namespace motion::daemon {

@@ -4,11 +4,11 @@
 #include <memory>
 #include <vector>
 
-#include "daemon/axis_group.hpp"
-#include "daemon/cycle_sample.hpp"
-#include "daemon/event_queue.hpp"
-#include "daemon/flight_recorder.hpp"
-#include "daemon/group_command.hpp"
+#include "daemon/cycle/axis_group.hpp"
+#include "daemon/cycle/cycle_sample.hpp"
+#include "daemon/cycle/event_queue.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
+#include "daemon/cycle/group_command.hpp"
 #include "drivers/bus.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/spsc_queue.hpp"

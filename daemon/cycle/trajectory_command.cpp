@@ -1,4 +1,4 @@
-#include "daemon/trajectory_command.hpp"
+#include "daemon/cycle/trajectory_command.hpp"
 
 #include <array>
 

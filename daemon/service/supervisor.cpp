@@ -1,4 +1,4 @@
-#include "daemon/supervisor.hpp"
+#include "daemon/service/supervisor.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "daemon/flight_recorder.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
 
 #include <stdexcept>
 

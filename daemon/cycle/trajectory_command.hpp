@@ -1,7 +1,7 @@
 #pragma once
 
 #include "control/trajectory/planned_motion.hpp"
-#include "daemon/group_command.hpp"
+#include "daemon/cycle/group_command.hpp"
 
 namespace motion::daemon {
 

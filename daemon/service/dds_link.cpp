@@ -1,12 +1,12 @@
-#include "daemon/dds_link.hpp"
+#include "daemon/service/dds_link.hpp"
 
 #include <cmath>
 
 #include <spdlog/spdlog.h>
 
 #include "config/hash.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/trajectory_command.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/cycle/trajectory_command.hpp"
 #include "dds/motiond_dds.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "rt/clock.hpp"

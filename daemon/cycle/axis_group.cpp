@@ -1,5 +1,5 @@
-#include "daemon/axis_group.hpp"
-#include "daemon/trajectory_command.hpp"
+#include "daemon/cycle/axis_group.hpp"
+#include "daemon/cycle/trajectory_command.hpp"
 
 #include "control/laws/pid.hpp"
 

@@ -1,4 +1,4 @@
-#include "daemon/fault_dump.hpp"
+#include "daemon/service/fault_dump.hpp"
 
 #include <cstdlib>
 #include <filesystem>

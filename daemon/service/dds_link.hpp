@@ -8,8 +8,8 @@
 
 #include "config/config.hpp"
 #include "control/trajectory/planned_motion.hpp"
-#include "daemon/cycle_sample.hpp"
-#include "daemon/motion_cycle.hpp"
+#include "daemon/cycle/cycle_sample.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/event.hpp"
 

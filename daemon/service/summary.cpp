@@ -1,4 +1,4 @@
-#include "daemon/summary.hpp"
+#include "daemon/service/summary.hpp"
 
 #include <cstdio>
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "daemon/cycle_sample.hpp"
+#include "daemon/cycle/cycle_sample.hpp"
 
 namespace motion::daemon {
 

@@ -1,4 +1,4 @@
-#include "daemon/canopen_factory.hpp"
+#include "daemon/assembly/canopen_factory.hpp"
 
 #include <algorithm>
 #include <stdexcept>

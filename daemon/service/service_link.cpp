@@ -1,4 +1,4 @@
-#include "daemon/service_link.hpp"
+#include "daemon/service/service_link.hpp"
 
 #include <signal.h>
 
@@ -8,8 +8,8 @@
 
 #include "config/hash.hpp"
 #include "config/loader.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/config_checks.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/config_checks.hpp"
 #include "rt/clock.hpp"
 
 namespace motion::daemon {

@@ -1,4 +1,4 @@
-#include "daemon/motion_cycle.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 
 namespace motion::daemon {
 

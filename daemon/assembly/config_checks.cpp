@@ -1,6 +1,6 @@
-#include "daemon/config_checks.hpp"
+#include "daemon/assembly/config_checks.hpp"
 
-#include "daemon/canopen_factory.hpp"
+#include "daemon/assembly/canopen_factory.hpp"
 
 namespace motion::daemon {
 

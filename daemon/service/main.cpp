@@ -8,8 +8,8 @@
 #include <spdlog/spdlog.h>
 
 #include "config/loader.hpp"
-#include "daemon/config_checks.hpp"
-#include "daemon/runtime.hpp"
+#include "daemon/assembly/config_checks.hpp"
+#include "daemon/service/runtime.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "daemon/cycle_sample.hpp"
+#include "daemon/cycle/cycle_sample.hpp"
 
 namespace motion::daemon {
 

@@ -1,4 +1,4 @@
-#include "daemon/stall_hook.hpp"
+#include "daemon/cycle/stall_hook.hpp"
 
 #include <ctime>
 

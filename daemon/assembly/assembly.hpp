@@ -6,8 +6,8 @@
 
 #include "config/config.hpp"
 #include "control/trajectory/limits.hpp"
-#include "daemon/motion_cycle.hpp"
-#include "daemon/supervisor.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
+#include "daemon/service/supervisor.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/rt_setup.hpp"
 

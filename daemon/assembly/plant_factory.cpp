@@ -1,4 +1,4 @@
-#include "daemon/plant_factory.hpp"
+#include "daemon/assembly/plant_factory.hpp"
 
 #include <filesystem>
 #include <stdexcept>

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "config/config.hpp"
-#include "daemon/fault_dump.hpp"
-#include "daemon/flight_recorder.hpp"
-#include "daemon/motion_cycle.hpp"
-#include "daemon/sd_notify.hpp"
-#include "daemon/supervisor.hpp"
-#include "daemon/watchdog.hpp"
+#include "daemon/service/fault_dump.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
+#include "daemon/service/sd_notify.hpp"
+#include "daemon/service/supervisor.hpp"
+#include "daemon/service/watchdog.hpp"
 #include "rt/cycle_loop.hpp"
 
 namespace motion::daemon {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "daemon/flight_recorder.hpp"
+#include "daemon/cycle/flight_recorder.hpp"
 #include "rt/event.hpp"
 
 namespace motion::daemon {

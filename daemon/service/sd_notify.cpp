@@ -1,4 +1,4 @@
-#include "daemon/sd_notify.hpp"
+#include "daemon/service/sd_notify.hpp"
 
 #include <systemd/sd-daemon.h>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "daemon/motion_cycle.hpp"
+#include "daemon/cycle/motion_cycle.hpp"
 #include "rt/cycle_loop.hpp"
 
 namespace motion::daemon {

@@ -1,4 +1,4 @@
-#include "daemon/event_queue.hpp"
+#include "daemon/cycle/event_queue.hpp"
 
 #include <algorithm>
 

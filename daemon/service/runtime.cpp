@@ -1,4 +1,4 @@
-#include "daemon/runtime.hpp"
+#include "daemon/service/runtime.hpp"
 
 #include <signal.h>
 
@@ -12,13 +12,13 @@
 #include <spdlog/spdlog.h>
 
 #include "config/hash.hpp"
-#include "daemon/assembly.hpp"
-#include "daemon/dds_link.hpp"
-#include "daemon/rt_self_check.hpp"
-#include "daemon/service_link.hpp"
-#include "daemon/stall_hook.hpp"
-#include "daemon/summary.hpp"
-#include "daemon/supervisor.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/service/dds_link.hpp"
+#include "daemon/service/rt_self_check.hpp"
+#include "daemon/service/service_link.hpp"
+#include "daemon/cycle/stall_hook.hpp"
+#include "daemon/service/summary.hpp"
+#include "daemon/service/supervisor.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/rt_setup.hpp"

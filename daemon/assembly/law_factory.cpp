@@ -1,4 +1,4 @@
-#include "daemon/law_factory.hpp"
+#include "daemon/assembly/law_factory.hpp"
 
 #include <stdexcept>
 
