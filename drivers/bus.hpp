@@ -5,6 +5,7 @@
 
 #include "drivers/process_image.hpp"
 #include "rt/event.hpp"
+#include "rt/event_sink.hpp"
 #include "rt/time.hpp"
 
 namespace motion::drivers {
@@ -15,18 +16,12 @@ enum class BusStatus : std::uint8_t {
   kFault = 2,     ///< the bus cannot be trusted this cycle: stop the group
 };
 
-/// Where a bus reports events from inside the cycle. RT-safe implementations only.
-class EventSink {
- public:
-  virtual ~EventSink() = default;
-  virtual void post(rt::Severity severity, rt::EventCode code, int axis, double value = 0.0,
-                    double limit = 0.0, const std::uint8_t* raw = nullptr,
-                    std::size_t raw_len = 0) noexcept = 0;
-};
+/// Buses report through the cycle's event sink; the drivers name it as their own.
+using rt::EventSink;
 
 /// A set of drives that share one transport and one cycle.
-/// Lifecycle (non-RT, may throw std::runtime_error with a clear message):
-///   configure() → activate() → [cycle: receive(), transmit()]* → deactivate().
+/// Lifecycle (non-RT, may throw std::runtime_error with a clear message): the constructor
+/// configures from plain parameters → activate() → [cycle: receive(), transmit()]* → deactivate().
 class Bus {
  public:
   virtual ~Bus() = default;

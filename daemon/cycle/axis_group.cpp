@@ -43,7 +43,7 @@ void AxisGroup::add_law(LawBundle law) {
   laws_.push_back(std::move(law));
 }
 
-void AxisGroup::reject(const GroupCommand& c, double why, drivers::EventSink& events) noexcept {
+void AxisGroup::reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept {
   events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence), why);
 }
 
@@ -53,7 +53,7 @@ void AxisGroup::bind(std::size_t i, const drivers::AxisFeedback* feedback, drive
   command_[i] = command;
 }
 
-void AxisGroup::set_state(GroupState next, drivers::EventSink& events) noexcept {
+void AxisGroup::set_state(GroupState next, rt::EventSink& events) noexcept {
   if (next == state_) return;
   events.post(next == GroupState::kFault ? Severity::kWarning : Severity::kInfo, EventCode::kStateChange,
               -1, static_cast<double>(next), static_cast<double>(state_));
@@ -61,7 +61,7 @@ void AxisGroup::set_state(GroupState next, drivers::EventSink& events) noexcept 
   state_since_ = now_;
 }
 
-void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcept {
+void AxisGroup::start_stop(GroupState after, rt::EventSink& events) noexcept {
   moving_ = false;
   pending_move_ = false;
   jogging_ = false;
@@ -73,7 +73,7 @@ void AxisGroup::start_stop(GroupState after, drivers::EventSink& events) noexcep
   set_state(tracking ? GroupState::kStopping : after, events);
 }
 
-void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit, drivers::EventSink& events) noexcept {
+void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit, rt::EventSink& events) noexcept {
   events.post(Severity::kFault, code, axis, value, limit);
   if (code == EventCode::kNonFinite || code == EventCode::kFeedbackStale || code == EventCode::kPositionLimit ||
       code == EventCode::kVelocityLimit) {
@@ -84,7 +84,7 @@ void AxisGroup::fault_stop(EventCode code, int axis, double value, double limit,
   start_stop(GroupState::kFault, events);
 }
 
-void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, drivers::EventSink& events) noexcept {
+void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& events) noexcept {
   now_ = t_k;
   switch (c.type) {
     case GroupCommand::Type::kEnable:
@@ -210,7 +210,7 @@ void AxisGroup::read_feedback() noexcept {
   }
 }
 
-bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
+bool AxisGroup::check_safety(const rt::CycleTiming& timing, bool bus_fault, rt::EventSink& events) noexcept {
   (void)timing;
   bool healthy = true;
   const bool active = state_ != GroupState::kFault && state_ != GroupState::kFinished;
@@ -273,7 +273,7 @@ control::PlanStatus AxisGroup::plan_move(rt::Nanos start, const std::array<doubl
   return s;
 }
 
-void AxisGroup::start_trajectory(const GroupCommand& c, drivers::EventSink& events) noexcept {
+void AxisGroup::start_trajectory(const GroupCommand& c, rt::EventSink& events) noexcept {
   // Like a move: from rest on the current reference, so not while a motion or a jog runs.
   if (state_ != GroupState::kEnabled || jogging_ || moving_ || c.waypoint_count == 0 ||
       c.waypoint_count > GroupCommand::kMaxWaypoints) {
@@ -291,7 +291,7 @@ void AxisGroup::start_trajectory(const GroupCommand& c, drivers::EventSink& even
   dwelling_ = false;
 }
 
-void AxisGroup::set_law(const GroupCommand& c, drivers::EventSink& events) noexcept {
+void AxisGroup::set_law(const GroupCommand& c, rt::EventSink& events) noexcept {
   if (state_ != GroupState::kDisabled || c.law_index >= laws_.size()) {
     reject(c, static_cast<double>(state_), events);
     return;
@@ -301,7 +301,7 @@ void AxisGroup::set_law(const GroupCommand& c, drivers::EventSink& events) noexc
   law_->reset(state_estimate_);
 }
 
-void AxisGroup::step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+void AxisGroup::step_program(const rt::CycleTiming& timing, rt::EventSink& events) noexcept {
   const ProgramParams& p = params_.program;
   if (moving_) {
     if (rt::to_seconds(timing.t_k - segment_start_) >= motion_.duration()) {
@@ -346,7 +346,7 @@ bool AxisGroup::ramp_to_standstill(double dt) noexcept {
   return still;
 }
 
-void AxisGroup::set_gains(const GroupCommand& c, drivers::EventSink& events) noexcept {
+void AxisGroup::set_gains(const GroupCommand& c, rt::EventSink& events) noexcept {
   auto* pid = dynamic_cast<control::PidController*>(law_);  // no allocation; set-gains is PID's
   if (pid == nullptr) {
     events.post(Severity::kWarning, EventCode::kCommandRejected, -1, static_cast<double>(c.sequence),
@@ -365,7 +365,7 @@ void AxisGroup::set_gains(const GroupCommand& c, drivers::EventSink& events) noe
   pid->set_gains(cfg);
 }
 
-void AxisGroup::step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+void AxisGroup::step_jog(const rt::CycleTiming& timing, rt::EventSink& events) noexcept {
   const double dt = rt::to_seconds(timing.period_ns);
   if (!jog_expired_ && timing.t_k >= jog_deadline_) {
     // FAULTS.md row 13: the streaming client went quiet; ramp to zero and report.
@@ -393,7 +393,7 @@ void AxisGroup::step_jog(const rt::CycleTiming& timing, drivers::EventSink& even
   if (still && jog_expired_) jogging_ = false;
 }
 
-void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+void AxisGroup::update_reference(const rt::CycleTiming& timing, rt::EventSink& events) noexcept {
   const double dt = rt::to_seconds(timing.period_ns);
   switch (state_) {
     case GroupState::kEnabled:
@@ -430,7 +430,7 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, drivers::EventSi
   }
 }
 
-void AxisGroup::compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
+void AxisGroup::compute_torque(const rt::CycleTiming& timing, rt::EventSink& events) noexcept {
   // While enabling the law already runs on reference = measurement (its output is the holding
   // torque), so the drives take over the load bumplessly when their brakes open.
   const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled ||
@@ -505,7 +505,7 @@ void AxisGroup::write_commands(const rt::CycleTiming& timing) noexcept {
   if (fault_reset_cycles_ > 0) --fault_reset_cycles_;
 }
 
-void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept {
+void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSink& events) noexcept {
   now_ = timing.t_k;
   read_feedback();
   check_safety(timing, bus_fault, events);

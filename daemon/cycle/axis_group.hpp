@@ -81,14 +81,14 @@ class AxisGroup {
   void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
 
   /// Applies a command from the command ring in the cycle of nominal time `t_k`. RT-safe.
-  void apply(const GroupCommand& command, rt::Nanos t_k, drivers::EventSink& events) noexcept;
+  void apply(const GroupCommand& command, rt::Nanos t_k, rt::EventSink& events) noexcept;
 
   /// One cycle, after the buses' receive and before their transmit. `bus_fault` is true when
   /// any bus this group uses reported a fault this cycle. RT-safe.
-  void cycle(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
+  void cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSink& events) noexcept;
 
   /// Starts a group stop for a fault found outside the group (overrun limit). RT-safe.
-  void fault_stop(rt::EventCode code, int axis, double value, double limit, drivers::EventSink& events) noexcept;
+  void fault_stop(rt::EventCode code, int axis, double value, double limit, rt::EventSink& events) noexcept;
 
   void fill_sample(const rt::CycleTiming& timing, CycleSample& sample) const noexcept;
 
@@ -102,21 +102,21 @@ class AxisGroup {
   double max_following_error() const noexcept { return max_following_error_; }
 
  private:
-  void set_state(GroupState next, drivers::EventSink& events) noexcept;
-  void start_stop(GroupState after, drivers::EventSink& events) noexcept;
+  void set_state(GroupState next, rt::EventSink& events) noexcept;
+  void start_stop(GroupState after, rt::EventSink& events) noexcept;
   void read_feedback() noexcept;
-  bool check_safety(const rt::CycleTiming& timing, bool bus_fault, drivers::EventSink& events) noexcept;
-  void update_reference(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  bool check_safety(const rt::CycleTiming& timing, bool bus_fault, rt::EventSink& events) noexcept;
+  void update_reference(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
   control::PlanStatus plan_move(rt::Nanos start, const std::array<double, drivers::kMaxAxes>& target, double duration_s,
                                 control::MotionShape shape, const control::JointLimits& limits) noexcept;
-  void start_trajectory(const GroupCommand& c, drivers::EventSink& events) noexcept;
-  void set_law(const GroupCommand& c, drivers::EventSink& events) noexcept;
-  void reject(const GroupCommand& c, double why, drivers::EventSink& events) noexcept;
-  void step_program(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  void start_trajectory(const GroupCommand& c, rt::EventSink& events) noexcept;
+  void set_law(const GroupCommand& c, rt::EventSink& events) noexcept;
+  void reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept;
+  void step_program(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
   bool ramp_to_standstill(double dt_s) noexcept;
-  void step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
-  void set_gains(const GroupCommand& command, drivers::EventSink& events) noexcept;
-  void compute_torque(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept;
+  void step_jog(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
+  void set_gains(const GroupCommand& command, rt::EventSink& events) noexcept;
+  void compute_torque(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
   void write_commands(const rt::CycleTiming& timing) noexcept;
   bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
 

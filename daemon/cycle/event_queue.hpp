@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "drivers/bus.hpp"
+#include "rt/event_sink.hpp"
 #include "rt/event.hpp"
 #include "rt/spsc_queue.hpp"
 
@@ -13,7 +13,7 @@ namespace motion::daemon {
 /// at `kFaultReserve` free slots, so a storm of warnings can never crowd out a fault. Sequence
 /// numbers are given only to events that enter the queue, so the reader sees no gaps; refused
 /// events are counted.
-class EventQueue final : public drivers::EventSink {
+class EventQueue final : public rt::EventSink {
  public:
   static constexpr std::size_t kCapacity = 1024;
   static constexpr std::size_t kFaultReserve = 64;
