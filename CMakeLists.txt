@@ -24,6 +24,7 @@ include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 include(cmake/fuzzing.cmake)
 include(cmake/motion_library.cmake)
+include(cmake/precompiled_headers.cmake)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -5,6 +5,7 @@ motion_library(NAME motion_control DEPS Eigen3::Eigen)
 get_target_property(motion_control_sources motion_control SOURCES)
 list(FILTER motion_control_sources EXCLUDE REGEX "/control/io/")
 set_target_properties(motion_control PROPERTIES SOURCES "${motion_control_sources}")
+motion_eigen_pch(motion_control)
 
 find_package(urdfdom REQUIRED)
 file(GLOB motion_control_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)

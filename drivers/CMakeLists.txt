@@ -1,1 +1,2 @@
 motion_library(NAME motion_drivers DEPS motion_rt motion_control)
+motion_eigen_pch(motion_drivers REUSE motion_control)

@@ -5,6 +5,15 @@ include(GoogleTest)
 # motiond, motionctl, motion-sim) and nothing else: what a sanitizer build needs.
 add_custom_target(motion_suites)
 
+# One precompiled GoogleTest + Eigen for every test program (cmake/precompiled_headers.cmake).
+if(MOTION_USE_PCH)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/motion_test_pch.cpp "// the precompiled headers' own translation unit\n")
+  add_library(motion_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/motion_test_pch.cpp)
+  target_link_libraries(motion_test_pch PRIVATE GTest::gtest Eigen3::Eigen motion_warnings)
+  target_compile_features(motion_test_pch PRIVATE cxx_std_20)
+  target_precompile_headers(motion_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <cmath> <string> <vector>)
+endif()
+
 # motion_test(<name> LABELS <label> SOURCES <files...> LIBS <targets...>)
 # One GoogleTest executable in build/bin, registered with ctest test by test under its label.
 # Every test has a time limit: a hang fails that test in two minutes instead of stalling the run.
@@ -12,6 +21,10 @@ function(motion_test name)
   cmake_parse_arguments(MT "" "LABELS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${MT_SOURCES})
   target_link_libraries(${name} PRIVATE ${MT_LIBS} GTest::gtest GTest::gtest_main motion_warnings)
+  if(MOTION_USE_PCH)
+    target_precompile_headers(${name} REUSE_FROM motion_test_pch)
+    target_compile_options(${name} PRIVATE ${MOTION_PCH_OPTIONS})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${MT_LABELS} TIMEOUT 120 DISCOVERY_TIMEOUT 60)
   if(MT_LABELS MATCHES "^(unit|integration)$")
     add_dependencies(motion_suites ${name})
