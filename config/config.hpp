@@ -5,11 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "config/kinds.hpp"
+#include "rt/capacities.hpp"
+
 namespace motion::config {
 
-/// At most this many axes in one config; equals drivers::kMaxAxes (the process image size),
-/// which the daemon static_asserts, since config/ depends on nothing else in the tree.
-inline constexpr std::size_t kMaxAxes = 8;
+/// At most this many axes in one config, and waypoints in its program (rt/capacities.hpp).
+inline constexpr std::size_t kMaxAxes = rt::kMaxAxes;
+inline constexpr std::size_t kMaxProgramWaypoints = rt::kMaxProgramWaypoints;
 
 /// The validated configuration: plain immutable values, built once before the loop starts.
 /// Units are in the names. The RT side never sees this struct, only what the daemon derives.
@@ -46,7 +49,7 @@ struct FrictionConfig {
 /// TPDO2 = velocity actual + torque actual. Objects are [index, sub-index] pairs.
 struct CanDriveConfig {
   int node_id = 0;                    ///< 1..127; 0 = not on a CANopen bus
-  std::string mode = "cst";           ///< csp, csv, cst
+  DriveMode mode = DriveMode::kCst;   ///< csp, csv, cst
   double gear_ratio = 1.0;            ///< motor turns per joint turn
   int rated_torque_mnm = 1000;        ///< 6076h: the drive's rated torque (mN m)
   double heartbeat_producer_ms = 20;  ///< the drive's 1017h
@@ -77,8 +80,8 @@ struct AxisConfig {
 
 struct BusConfig {
   std::string name;
-  std::string backend = "sim";        ///< sim
-  std::string plant = "rigid_2link";  ///< sim plant: rigid_2link, flexible_2link, chain
+  BackendKind backend = BackendKind::kSim;  ///< sim, canopen
+  PlantKind plant = PlantKind::kRigid2Link;  ///< sim plant: rigid_2link, flexible_2link, chain
   std::string robot;                  ///< plant chain: URDF or YAML robot file (relative to the config)
   double joint_stiffness_nm_rad = 10000.0;  ///< plant flexible_2link: K1 = K2
   std::string interface = "can0";     ///< backend canopen: the SocketCAN interface
@@ -101,7 +104,7 @@ struct PidGainsConfig {
 };
 
 struct PidConfig {
-  std::string anti_windup = "back_calculation";  ///< none, conditional, back_calculation
+  AntiWindupKind anti_windup = AntiWindupKind::kBackCalculation;  ///< none, conditional, back_calculation
   bool gravity_feedforward = true;
   std::vector<PidGainsConfig> gains;  ///< one per axis of the group, in group order
 };
@@ -138,7 +141,7 @@ struct AdaptiveCtcConfig {
 struct GroupConfig {
   std::string name;
   std::vector<std::string> axes;
-  std::string law = "pid";            ///< pid, ctc, robust_ctc, adaptive_ctc
+  LawKind law = LawKind::kPid;        ///< pid, ctc, robust_ctc, adaptive_ctc
   double velocity_filter_hz = 150.0;  ///< cut-off of the filtered-difference velocity estimate
   bool friction_feedforward = false;  ///< add the axes' friction model at the reference velocity
   PidConfig pid;
@@ -146,6 +149,17 @@ struct GroupConfig {
   RobustCtcConfig robust_ctc;
   AdaptiveCtcConfig adaptive_ctc;
 };
+
+/// How many gain sets (one per axis when complete) the group's config gives for `law`.
+inline std::size_t gain_sets(const GroupConfig& group, LawKind law) {
+  switch (law) {
+    case LawKind::kPid: return group.pid.gains.size();
+    case LawKind::kCtc: return group.ctc.gains.size();
+    case LawKind::kRobustCtc: return group.robust_ctc.gains.size();
+    case LawKind::kAdaptiveCtc: return group.adaptive_ctc.gains.size();
+  }
+  return 0;
+}
 
 /// A demonstration program the daemon runs on its own: move through waypoints and repeat.
 struct ProgramConfig {
@@ -196,7 +210,7 @@ struct EStopConfig {
 
 struct Config {
   std::string source;  ///< file name, or "<embedded default>"
-  std::string clock = "real";  ///< real, sim
+  ClockKind clock = ClockKind::kReal;  ///< real, sim
   RtConfig rt;
   LogConfig log;
   std::vector<AxisConfig> axes;

@@ -128,12 +128,10 @@ void check_buses(const Config& c, const NameTable& axes, Diagnostics& d) {
                     at_text(it->second.where) + "); an axis belongs to exactly one bus");
       }
     }
-    const auto& kinds = plant_kinds();
-    const auto kind = std::find_if(kinds.begin(), kinds.end(),
-                                   [&bus](const PlantKind& k) { return k.name == bus.plant; });
-    if (bus.backend == "sim" && kind != kinds.end() && kind->joints != 0 && bus.axes.size() != kind->joints) {
+    const std::size_t joints = plant_joints(bus.plant);
+    if (bus.backend == BackendKind::kSim && joints != 0 && bus.axes.size() != joints) {
       d.error(d.where(base), base,
-              "plant '" + bus.plant + "' has " + std::to_string(kind->joints) +
+              "plant '" + std::string(word_of(bus.plant)) + "' has " + std::to_string(joints) +
                   " joints, so the bus needs as many axes; got " + std::to_string(bus.axes.size()));
     }
   }
@@ -175,11 +173,8 @@ void check_groups(const Config& c, const NameTable& axes, Diagnostics& d) {
     // The active law's gain list has one entry per axis, in group order. Every item of a
     // readable list is kept, even one with a bad value, so the count is right; an empty list was
     // missing or malformed and is reported already.
-    const std::size_t gain_count = group.law == "pid"          ? group.pid.gains.size()
-                                   : group.law == "ctc"        ? group.ctc.gains.size()
-                                   : group.law == "robust_ctc" ? group.robust_ctc.gains.size()
-                                                               : group.adaptive_ctc.gains.size();
-    const std::string gains = base + "." + group.law + ".gains";
+    const std::size_t gain_count = gain_sets(group, group.law);
+    const std::string gains = base + "." + std::string(word_of(group.law)) + ".gains";
     if (axes_ok && !d.failed(base + ".law") && gain_count != 0 && gain_count != group.axes.size()) {
       d.error(d.where(gains), gains,
               "has " + std::to_string(gain_count) + (gain_count == 1 ? " gain set" : " gain sets") +
@@ -235,15 +230,27 @@ void check_program(const Config& c, const NameTable& axes, const NameTable& grou
   }
 }
 
-}  // namespace
-
-void cross_check(const Config& config, Diagnostics& d) {
-  check_rt(config, d);
+/// The fixed capacities of the RT side (rt/capacities.hpp): more would be cut, so it is refused.
+void check_capacities(const Config& config, Diagnostics& d) {
   if (config.axes.size() > kMaxAxes) {
     d.error(d.where("axes"), "axes",
             "at most " + std::to_string(kMaxAxes) + " axes are supported, got " +
                 std::to_string(config.axes.size()));
   }
+  const std::size_t waypoints = config.program.waypoints.size();
+  if (waypoints > kMaxProgramWaypoints && !d.failed("program.waypoints")) {
+    const std::string first_extra = index_path("program.waypoints", kMaxProgramWaypoints);
+    d.error(d.where(first_extra), first_extra,
+            "the program holds at most " + std::to_string(kMaxProgramWaypoints) + " waypoints, got " +
+                std::to_string(waypoints));
+  }
+}
+
+}  // namespace
+
+void cross_check(const Config& config, Diagnostics& d) {
+  check_rt(config, d);
+  check_capacities(config, d);
   NameTable axes;
   NameTable buses;
   NameTable groups;

@@ -21,6 +21,12 @@ class Canonical {
   void put_string(const std::string& key, const std::string& value) {
     put(key, std::to_string(value.size()) + ":" + value);
   }
+  /// An enum as the word the configuration writes for it, so the text (and the hash) reads
+  /// the same as when these were strings.
+  template <class E>
+  void put_word(const std::string& key, E value) {
+    put_string(key, std::string(word_of(value)));
+  }
   void put_names(const std::string& key, const std::vector<std::string>& names) {
     put(key + ".size", static_cast<std::int64_t>(names.size()));
     for (std::size_t i = 0; i < names.size(); ++i)
@@ -49,7 +55,7 @@ std::uint64_t fnv1a_64(std::string_view bytes) noexcept {
 
 std::string canonical_text(const Config& c) {
   Canonical k;
-  k.put_string("clock", c.clock);
+  k.put_word("clock", c.clock);
   k.put("rt.period_us", c.rt.period_us);
   k.put("rt.shift_us", c.rt.shift_us);
   k.put("rt.priority", c.rt.priority);
@@ -81,7 +87,7 @@ std::string canonical_text(const Config& c) {
     k.put(p + "inertia_kgm2", a.inertia_kgm2);
     k.put(p + "initial_position_rad", a.initial_position_rad);
     k.put(p + "can.node_id", a.can.node_id);
-    k.put_string(p + "can.mode", a.can.mode);
+    k.put_word(p + "can.mode", a.can.mode);
     k.put(p + "can.gear_ratio", a.can.gear_ratio);
     k.put(p + "can.rated_torque_mnm", a.can.rated_torque_mnm);
     k.put(p + "can.heartbeat_producer_ms", a.can.heartbeat_producer_ms);
@@ -108,8 +114,8 @@ std::string canonical_text(const Config& c) {
     const BusConfig& b = c.buses[i];
     const std::string p = at("buses", i) + ".";
     k.put_string(p + "name", b.name);
-    k.put_string(p + "backend", b.backend);
-    k.put_string(p + "plant", b.plant);
+    k.put_word(p + "backend", b.backend);
+    k.put_word(p + "plant", b.plant);
     k.put(p + "substeps", b.substeps);
     k.put(p + "sync_period_us", b.sync_period_us);
     k.put_string(p + "robot", b.robot);
@@ -129,9 +135,9 @@ std::string canonical_text(const Config& c) {
     const std::string p = at("groups", i) + ".";
     k.put_string(p + "name", g.name);
     k.put_names(p + "axes", g.axes);
-    k.put_string(p + "law", g.law);
+    k.put_word(p + "law", g.law);
     k.put(p + "velocity_filter_hz", g.velocity_filter_hz);
-    k.put_string(p + "pid.anti_windup", g.pid.anti_windup);
+    k.put_word(p + "pid.anti_windup", g.pid.anti_windup);
     k.put(p + "pid.gravity_feedforward", g.pid.gravity_feedforward);
     k.put(p + "pid.gains.size", static_cast<std::int64_t>(g.pid.gains.size()));
     for (std::size_t j = 0; j < g.pid.gains.size(); ++j) {

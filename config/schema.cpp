@@ -31,6 +31,16 @@ constexpr int kMaxReadyCycles = 1'000'000;
 constexpr int kMaxRecorderCycles = 100'000;  // 8 axes × 100k cycles stays a few tens of MB
 constexpr double kDefaultVelocityFaultFactor = 1.5;
 
+/// A word of `E`'s table read into its enumerator; an unknown word is reported with the list
+/// and the nearest word, and `out` keeps its default.
+template <class E>
+bool read_choice(MapReader& m, std::string_view key, Need need, E& out) {
+  std::string word(word_of(out));
+  if (!m.read(key, need, word, one_of(words_of<E>()))) return false;
+  out = *parse_word<E>(word);
+  return true;
+}
+
 void read_rt(MapReader& m, RtConfig& rt) {
   m.optional("period_us", rt.period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
   m.optional("shift_us", rt.shift_us, at_least<std::int64_t>(0));
@@ -84,7 +94,7 @@ void read_friction(MapReader& m, FrictionConfig& f) {
 
 void read_can_drive(MapReader& m, CanDriveConfig& c) {
   m.required("node_id", c.node_id, in_range(1, 127));
-  m.optional("mode", c.mode, one_of(choices::kCanModes));
+  read_choice(m, "mode", Need::kOptional, c.mode);
   m.optional("gear_ratio", c.gear_ratio, positive());
   m.optional("rated_torque_mnm", c.rated_torque_mnm, in_range(1, 1000000));
   m.optional("heartbeat_producer_ms", c.heartbeat_producer_ms, positive());
@@ -133,14 +143,12 @@ void read_axis(MapReader& m, AxisConfig& a) {
 }
 
 void read_bus(MapReader& m, BusConfig& b) {
-  std::vector<std::string> plants;
-  for (const auto& p : plant_kinds()) plants.push_back(p.name);
   m.required("name", b.name, non_empty());
-  m.optional("backend", b.backend, one_of(choices::kBackends));
-  m.optional("plant", b.plant, one_of(plants));
+  read_choice(m, "backend", Need::kOptional, b.backend);
+  read_choice(m, "plant", Need::kOptional, b.plant);
   m.optional("substeps", b.substeps, in_range(1, kMaxSubsteps));
   m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
-  m.read("robot", b.plant == "chain" ? Need::kRequired : Need::kOptional, b.robot, non_empty());
+  m.read("robot", b.plant == PlantKind::kChain ? Need::kRequired : Need::kOptional, b.robot, non_empty());
   m.optional("joint_stiffness_nm_rad", b.joint_stiffness_nm_rad, positive());
   m.optional("interface", b.interface, non_empty());
   m.optional("bitrate_bps", b.bitrate_bps, in_range(10000, 1000000));
@@ -160,7 +168,7 @@ void read_gains(MapReader& m, PidGainsConfig& g) {
 }
 
 void read_pid(MapReader& m, PidConfig& pid) {
-  m.optional("anti_windup", pid.anti_windup, one_of(choices::kAntiWindup));
+  read_choice(m, "anti_windup", Need::kOptional, pid.anti_windup);
   m.optional("gravity_feedforward", pid.gravity_feedforward);
   m.list(
       "gains", Need::kRequired,
@@ -205,14 +213,14 @@ void read_adaptive_ctc(MapReader& m, AdaptiveCtcConfig& c) {
 void read_group(MapReader& m, GroupConfig& g) {
   m.required("name", g.name, non_empty());
   m.required("axes", g.axes, min_items<std::string>(1));
-  m.optional("law", g.law, one_of(choices::kLaws));
+  read_choice(m, "law", Need::kOptional, g.law);
   m.optional("velocity_filter_hz", g.velocity_filter_hz, positive());
   m.optional("friction_feedforward", g.friction_feedforward);
-  const auto need = [&g](const char* law) { return g.law == law ? Need::kRequired : Need::kOptional; };
-  m.map("pid", need("pid"), [&g](MapReader& pid) { read_pid(pid, g.pid); });
-  m.map("ctc", need("ctc"), [&g](MapReader& c) { read_ctc(c, g.ctc); });
-  m.map("robust_ctc", need("robust_ctc"), [&g](MapReader& c) { read_robust_ctc(c, g.robust_ctc); });
-  m.map("adaptive_ctc", need("adaptive_ctc"), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
+  const auto need = [&g](LawKind law) { return g.law == law ? Need::kRequired : Need::kOptional; };
+  m.map("pid", need(LawKind::kPid), [&g](MapReader& pid) { read_pid(pid, g.pid); });
+  m.map("ctc", need(LawKind::kCtc), [&g](MapReader& c) { read_ctc(c, g.ctc); });
+  m.map("robust_ctc", need(LawKind::kRobustCtc), [&g](MapReader& c) { read_robust_ctc(c, g.robust_ctc); });
+  m.map("adaptive_ctc", need(LawKind::kAdaptiveCtc), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
 }
 
 void read_program(MapReader& m, ProgramConfig& p) {
@@ -228,16 +236,11 @@ void read_program(MapReader& m, ProgramConfig& p) {
 
 }  // namespace
 
-const std::vector<PlantKind>& plant_kinds() {
-  static const std::vector<PlantKind> kinds{{"rigid_2link", 2}, {"flexible_2link", 2}, {"chain", 0}};
-  return kinds;
-}
-
 Config read_config(const YAML::Node& root, Diagnostics& diag) {
   Config config;
   config.source = diag.file();
   MapReader top(root, "", location_of(root.Mark()), diag);
-  top.optional("clock", config.clock, one_of(choices::kClocks));
+  read_choice(top, "clock", Need::kOptional, config.clock);
   top.map("rt", Need::kOptional, [&config](MapReader& m) { read_rt(m, config.rt); });
   top.map("log", Need::kOptional, [&config](MapReader& m) { read_log(m, config.log); });
   top.list(

@@ -4,11 +4,13 @@
 
 #include <Eigen/Core>
 
+#include "rt/capacities.hpp"
+
 namespace motion::control {
 
 /// Compile-time maximum joints per group: every vector and matrix below has a fixed capacity,
 /// so resizing within it never touches the heap.
-inline constexpr int kMaxJoints = 8;
+inline constexpr int kMaxJoints = static_cast<int>(rt::kMaxAxes);
 
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
 using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxJoints, kMaxJoints>;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dds/telemetry_types.hpp"
+#include "rt/capacities.hpp"
 #include "rt/time.hpp"
 
 namespace motion::dds {
@@ -66,7 +67,7 @@ struct CommandRequest {
   std::string law;
 };
 
-inline constexpr std::size_t kMaxWaypoints = 64;
+inline constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
 inline constexpr std::size_t kMaxLawName = 31;
 
 struct Waypoint {

@@ -5,13 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "rt/capacities.hpp"
 #include "rt/cycle_stats.hpp"
 #include "rt/time.hpp"
 
 namespace motion::dds {
 
-/// Most axes one group (one process image) has; equals drivers::kMaxAxes.
-inline constexpr std::size_t kMaxAxes = 8;
+/// Most axes one group (one process image) has.
+inline constexpr std::size_t kMaxAxes = rt::kMaxAxes;
 
 /// The axis group's state as the daemon reports it and as command validation checks it.
 enum class GroupState : std::uint8_t {

@@ -4,12 +4,13 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "rt/capacities.hpp"
 #include "rt/time.hpp"
 
 namespace motion::drivers {
 
 /// Compile-time maximum axes per bus: process images are fixed arrays, never resized.
-inline constexpr std::size_t kMaxAxes = 8;
+inline constexpr std::size_t kMaxAxes = rt::kMaxAxes;
 
 /// CiA 402 modes of operation (6060h / 6061h).
 enum class OperatingMode : std::int8_t {

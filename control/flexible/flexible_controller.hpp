@@ -64,17 +64,7 @@ class FlexibleController {
       tau.setZero();
       return LawStatus::kNonFinite;
     }
-    bool clipped = false;
-    for (int i = 0; i < 2; ++i) {
-      if (tau[i] > limit_[i]) {
-        tau[i] = limit_[i];
-        clipped = true;
-      } else if (tau[i] < -limit_[i]) {
-        tau[i] = -limit_[i];
-        clipped = true;
-      }
-    }
-    return clipped ? LawStatus::kSaturated : LawStatus::kOk;
+    return saturate(tau, limit_).any ? LawStatus::kSaturated : LawStatus::kOk;
   }
 
  private:

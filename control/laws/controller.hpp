@@ -25,19 +25,29 @@ class Controller {
                            JointVector& tau_nm) noexcept = 0;
 };
 
-/// Clips `tau` to ±limit in place; returns true if anything was clipped. RT-safe.
-inline bool clip_torque(JointVector& tau, const JointVector& limit) noexcept {
-  bool clipped = false;
+/// Per-joint saturation record of one clip: +1 clipped at +limit, −1 at −limit, 0 free.
+struct Saturation {
+  int side[kMaxJoints] = {};
+  bool any = false;
+};
+
+/// Clips τ to ±limit in place and records which side each joint hit: the one torque clip of
+/// the laws, the elastic-joint laws and the axis group. RT-safe.
+template <typename Tau, typename Limit>
+Saturation saturate(Eigen::MatrixBase<Tau>& tau, const Eigen::MatrixBase<Limit>& limit) noexcept {
+  Saturation s;
   for (Eigen::Index i = 0; i < tau.size(); ++i) {
     if (tau[i] > limit[i]) {
       tau[i] = limit[i];
-      clipped = true;
+      s.side[i] = 1;
+      s.any = true;
     } else if (tau[i] < -limit[i]) {
       tau[i] = -limit[i];
-      clipped = true;
+      s.side[i] = -1;
+      s.any = true;
     }
   }
-  return clipped;
+  return s;
 }
 
 }  // namespace motion::control

@@ -14,29 +14,6 @@ inline bool inputs_finite(const JointReference& ref, const JointState& state) no
          state.position.allFinite() && state.velocity.allFinite();
 }
 
-/// Per-joint saturation record of one update: +1 clipped at +limit, −1 at −limit, 0 free.
-struct Saturation {
-  int side[kMaxJoints] = {};
-  bool any = false;
-};
-
-/// Clips τ to ±limit and records which side each joint hit. RT-safe.
-inline Saturation saturate(JointVector& tau, const JointVector& limit) noexcept {
-  Saturation s;
-  for (Eigen::Index i = 0; i < tau.size(); ++i) {
-    if (tau[i] > limit[i]) {
-      tau[i] = limit[i];
-      s.side[i] = 1;
-      s.any = true;
-    } else if (tau[i] < -limit[i]) {
-      tau[i] = -limit[i];
-      s.side[i] = -1;
-      s.any = true;
-    }
-  }
-  return s;
-}
-
 /// Set-up check for one per-axis parameter; throws std::invalid_argument naming law, axis and key.
 inline void require_positive(double value, const char* law, const char* key, Eigen::Index axis) {
   if (!(std::isfinite(value) && value > 0.0)) {

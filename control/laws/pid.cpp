@@ -1,14 +1,54 @@
 #include "control/laws/pid.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "control/laws/law_support.hpp"
 
 namespace motion::control {
+namespace {
 
-PidController::PidController(Eigen::Index dof, const PidConfig& config, DynamicsModel* model) noexcept
+constexpr const char* kLaw = "pid";
+
+/// Gains of one axis as the constructor requires them: each finite and ≥ 0.
+bool gains_valid(const PidAxisGains& g) noexcept {
+  for (const double v : {g.kp, g.ki, g.kd, g.kaw, g.kv, g.ka}) {
+    if (!(std::isfinite(v) && v >= 0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+PidController::PidController(Eigen::Index dof, const PidConfig& config, DynamicsModel* model)
     : n_(dof), config_(config), model_(model) {
+  if (n_ < 1 || n_ > kMaxJoints) {
+    throw std::invalid_argument(std::string(kLaw) + ": " + std::to_string(n_) + " axes, expected 1.." +
+                                std::to_string(kMaxJoints));
+  }
+  require_limits(config.torque_limit_nm, n_, kLaw);
+  validate_friction_feedforward(config.friction, n_, kLaw);
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const PidAxisGains& g = config.axis[i];
+    require_non_negative(g.kp, kLaw, "kp", i);
+    require_non_negative(g.ki, kLaw, "ki", i);
+    require_non_negative(g.kd, kLaw, "kd", i);
+    require_non_negative(g.kaw, kLaw, "kaw", i);
+    require_non_negative(g.kv, kLaw, "kv", i);
+    require_non_negative(g.ka, kLaw, "ka", i);
+  }
   integral_.setZero(n_);
   gravity_.setZero(n_);
   mass_.setZero(n_, n_);
+  unsaturated_.setZero(n_);
+}
+
+bool PidController::set_gains(const PidConfig& config) noexcept {
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    if (!gains_valid(config.axis[i])) return false;
+  }
+  config_ = config;
+  return true;
 }
 
 void PidController::reset(const JointState&) noexcept { integral_.setZero(n_); }
@@ -30,7 +70,6 @@ LawStatus PidController::update(const JointReference& ref, const JointState& sta
     model_->mass_matrix(state.position, mass_);
   }
 
-  bool any_saturated = false;
   for (Eigen::Index i = 0; i < n_; ++i) {
     const PidAxisGains& g = config_.axis[i];
     const double e = ref.position[i] - state.position[i];
@@ -43,11 +82,18 @@ LawStatus PidController::update(const JointReference& ref, const JointState& sta
     if (model_ != nullptr && config_.acceleration_feedforward) {
       feedforward += mass_(i, i) * ref.acceleration[i];
     }
+    unsaturated_[i] = g.kp * e + integral_[i] + g.kd * ed + feedforward;
+  }
+  tau = unsaturated_;
+  const Saturation clipped = saturate(tau, config_.torque_limit_nm);
+
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const PidAxisGains& g = config_.axis[i];
+    const double e = ref.position[i] - state.position[i];
     const double limit = config_.torque_limit_nm[i];
-    const double unsat = g.kp * e + integral_[i] + g.kd * ed + feedforward;
-    const double sat = std::fmax(-limit, std::fmin(limit, unsat));
-    const bool saturated = sat != unsat;
-    any_saturated = any_saturated || saturated;
+    const double unsat = unsaturated_[i];
+    const double sat = tau[i];
+    const bool saturated = clipped.side[i] != 0;
 
     switch (config_.anti_windup) {
       case AntiWindup::kNone:
@@ -71,13 +117,12 @@ LawStatus PidController::update(const JointReference& ref, const JointState& sta
         break;
       }
     }
-    tau[i] = sat;
   }
   if (!tau.allFinite()) {
     tau.setZero();
     return LawStatus::kNonFinite;
   }
-  return any_saturated ? LawStatus::kSaturated : LawStatus::kOk;
+  return clipped.any ? LawStatus::kSaturated : LawStatus::kOk;
 }
 
 }  // namespace motion::control

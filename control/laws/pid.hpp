@@ -37,15 +37,18 @@ struct PidConfig {
 class PidController final : public Controller {
  public:
   /// `model` (may be null) gives the gravity feedforward; it must outlive the controller.
-  PidController(Eigen::Index dof, const PidConfig& config, DynamicsModel* model) noexcept;
+  /// Throws std::invalid_argument naming the axis and key for a gain that is negative or not
+  /// finite, a torque limit that is not positive, or a size outside 1..kMaxJoints.
+  PidController(Eigen::Index dof, const PidConfig& config, DynamicsModel* model);
 
   Eigen::Index dof() const noexcept override { return n_; }
   void reset(const JointState& state) noexcept override;
   LawStatus update(const JointReference& reference, const JointState& state, double dt_s,
                    JointVector& tau_nm) noexcept override;
 
-  /// Swaps gains at a cycle boundary; the integral is kept (bumpless). RT-safe.
-  void set_gains(const PidConfig& config) noexcept { config_ = config; }
+  /// Swaps gains at a cycle boundary; the integral is kept (bumpless). Gains that the
+  /// constructor would refuse are not taken: false, and the running gains stay. RT-safe.
+  bool set_gains(const PidConfig& config) noexcept;
   const PidConfig& config() const noexcept { return config_; }
   const JointVector& integral() const noexcept { return integral_; }
 
@@ -56,6 +59,7 @@ class PidController final : public Controller {
   JointVector integral_;
   JointVector gravity_;
   JointMatrix mass_;
+  JointVector unsaturated_;  ///< this update's output before the clip, for the anti-windup rules
 };
 
 }  // namespace motion::control

@@ -3,10 +3,12 @@
 #include <array>
 
 #include "control/trajectory/limits.hpp"
+#include "rt/capacities.hpp"
 
 namespace motion::control {
 
-inline constexpr int kMaxWaypoints = 65;  // 64 commanded waypoints and the start
+/// Points of one path: a trajectory command's waypoints and the start.
+inline constexpr int kMaxWaypoints = static_cast<int>(rt::kMaxPathPoints);
 
 /// A joint-space path through waypoints at given times: one quintic per joint and segment,
 /// continuous in position, velocity and acceleration, at rest at the first and last point.

@@ -1,6 +1,6 @@
 #include "daemon/assembly/config_checks.hpp"
 
-#include "daemon/assembly/canopen_factory.hpp"
+#include "daemon/assembly/buses/canopen_bus_factory.hpp"
 
 namespace motion::daemon {
 

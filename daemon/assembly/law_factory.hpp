@@ -1,26 +1,35 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "config/config.hpp"
-#include "control/laws/controller.hpp"
-#include "control/laws/regressor.hpp"
+#include "control/laws/friction_feedforward.hpp"
 #include "control/models/dynamics_model.hpp"
+#include "daemon/cycle/law_bundle.hpp"
 
 namespace motion::daemon {
 
-/// A control law with what it borrows: its own model of the machine and, for the regressor
-/// laws, the regressor. Owned together by the group that runs it.
-struct LawBundle {
-  std::unique_ptr<control::DynamicsModel> model;
-  std::unique_ptr<control::Regressor> regressor;
-  std::unique_ptr<control::Controller> law;
-};
-
-/// Builds the group's configured law (pid, ctc, robust_ctc, adaptive_ctc) on `model` (may be
-/// null for pid without feedforward). Set-up only; throws std::runtime_error naming the group
-/// when the law refuses its parameters (e.g. ωn ≤ 0) or needs a model that is missing.
-LawBundle make_law(const config::Config& config, const config::GroupConfig& group,
+/// Builds `law` for the group on `model` (may be null for pid without feedforward), of its
+/// kind (one file per kind under laws/). Set-up only; throws std::runtime_error naming group
+/// and law when the law refuses its parameters (e.g. ωn ≤ 0) or needs a model that is missing.
+LawBundle make_law(const config::Config& config, const config::GroupConfig& group, config::LawKind law,
                    std::unique_ptr<control::DynamicsModel> model);
+
+/// What every law takes from the group's axes, in group order.
+struct LawInputs {
+  control::JointVector torque_limit_nm;
+  control::FrictionFeedforwardConfig friction;  ///< enabled when the group asks for it
+};
+LawInputs law_inputs(const config::Config& config, const config::GroupConfig& group);
+
+// One per law kind. `bundle.model` holds the model (may be null); each fills `bundle.law`.
+void make_pid_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+void make_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+void make_robust_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+void make_adaptive_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+
+/// The model a model-based law needs; throws std::runtime_error saying how to give one.
+control::DynamicsModel& required_model(const config::GroupConfig& group, config::LawKind law, LawBundle& bundle);
 
 }  // namespace motion::daemon

@@ -4,21 +4,33 @@
 #include <string>
 
 #include "config/config.hpp"
+#include "control/models/chain_model.hpp"
 #include "control/models/dynamics_model.hpp"
 #include "control/models/friction.hpp"
 #include "control/plants/plant.hpp"
 
 namespace motion::daemon {
 
-/// The rigid-body model of a simulated bus's machine: the plant's own model for rigid plants,
-/// the rigid approximation (rotors included) for the elastic arm. A control law gets its own
-/// instance. Set-up only; throws std::runtime_error naming the bus on a bad robot file.
-std::unique_ptr<control::DynamicsModel> make_model(const config::Config& config, const config::BusConfig& bus);
-
-/// The simulated machine of a bus with the axes' true friction. Set-up only.
+/// The simulated machine of a bus with the axes' true friction, of its plant's kind (one file
+/// per kind under plants/). Set-up only; throws std::runtime_error naming the bus.
 std::unique_ptr<control::Plant> make_plant(const config::Config& config, const config::BusConfig& bus,
                                            const control::JointFriction& friction);
 
+/// The rigid-body model of a simulated bus's machine, for a control law (each law gets its own
+/// instance): the plant's own model for rigid plants, the rigid approximation (rotors
+/// included) for the elastic arm. Set-up only; throws std::runtime_error naming the bus.
+std::unique_ptr<control::DynamicsModel> make_model(const config::Config& config, const config::BusConfig& bus);
+
+// One per plant kind.
+std::unique_ptr<control::Plant> make_rigid_2link_plant(const control::JointFriction& friction);
+std::unique_ptr<control::Plant> make_flexible_2link_plant(const config::BusConfig& bus);
+std::unique_ptr<control::Plant> make_chain_plant(const config::Config& config, const config::BusConfig& bus,
+                                                 const control::JointFriction& friction);
+std::unique_ptr<control::DynamicsModel> make_two_link_model();
+std::unique_ptr<control::DynamicsModel> make_chain_model(const config::Config& config, const config::BusConfig& bus);
+
+/// The robot file a `plant: chain` bus names, loaded (URDF or YAML by its extension).
+control::ChainModel load_robot(const config::Config& config, const config::BusConfig& bus);
 /// A robot file's path as written in the config, relative to the config file's folder.
 std::string resolve_robot_path(const config::Config& config, const std::string& robot);
 

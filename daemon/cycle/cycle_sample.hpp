@@ -3,7 +3,9 @@
 #include <array>
 #include <cstdint>
 
+#include "daemon/cycle/motion_source.hpp"
 #include "drivers/process_image.hpp"
+#include "rt/capacities.hpp"
 #include "rt/time.hpp"
 
 namespace motion::daemon {
@@ -30,14 +32,15 @@ struct CycleSample {
   GroupState state = GroupState::kDisabled;
   std::uint8_t axis_count = 0;
   std::uint8_t law = 0;  ///< the active law: an index into the group's prepared laws
-  std::array<double, drivers::kMaxAxes> position_rad{};
-  std::array<double, drivers::kMaxAxes> velocity_rad_s{};   ///< the estimate the law used
-  std::array<double, drivers::kMaxAxes> torque_nm{};        ///< commanded (after limits)
-  std::array<double, drivers::kMaxAxes> reference_rad{};
-  std::array<double, drivers::kMaxAxes> reference_velocity_rad_s{};
-  std::array<double, drivers::kMaxAxes> following_error_rad{};
-  std::array<std::uint16_t, drivers::kMaxAxes> statusword{};
-  std::array<drivers::OperatingMode, drivers::kMaxAxes> mode{};
+  MotionSource source = MotionSource::kHold;  ///< where the reference came from
+  std::array<double, rt::kMaxAxes> position_rad{};
+  std::array<double, rt::kMaxAxes> velocity_rad_s{};   ///< the estimate the law used
+  std::array<double, rt::kMaxAxes> torque_nm{};        ///< commanded (after limits)
+  std::array<double, rt::kMaxAxes> reference_rad{};
+  std::array<double, rt::kMaxAxes> reference_velocity_rad_s{};
+  std::array<double, rt::kMaxAxes> following_error_rad{};
+  std::array<std::uint16_t, rt::kMaxAxes> statusword{};
+  std::array<drivers::OperatingMode, rt::kMaxAxes> mode{};
 };
 
 }  // namespace motion::daemon

@@ -3,8 +3,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "rt/event_sink.hpp"
+#include "rt/capacities.hpp"
 #include "rt/event.hpp"
+#include "rt/event_sink.hpp"
 #include "rt/spsc_queue.hpp"
 
 namespace motion::daemon {
@@ -15,8 +16,8 @@ namespace motion::daemon {
 /// events are counted.
 class EventQueue final : public rt::EventSink {
  public:
-  static constexpr std::size_t kCapacity = 1024;
-  static constexpr std::size_t kFaultReserve = 64;
+  static constexpr std::size_t kCapacity = rt::kEventQueueDepth;
+  static constexpr std::size_t kFaultReserve = rt::kEventFaultReserve;
 
   EventQueue() : queue_(std::make_unique<rt::SpscQueue<rt::Event, kCapacity>>()) {}
 

@@ -5,6 +5,7 @@
 
 #include "control/trajectory/planned_motion.hpp"
 #include "drivers/process_image.hpp"
+#include "rt/capacities.hpp"
 
 namespace motion::daemon {
 
@@ -26,13 +27,13 @@ struct GroupCommand {
     kSetLaw,      ///< the group's prepared law `law_index`; only while disabled
   };
   /// Waypoints of one trajectory command: the path also passes the start.
-  static constexpr std::size_t kMaxWaypoints = control::kMaxWaypoints - 1;
+  static constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
   Type type = Type::kDisable;
   std::uint8_t group = 0;
   std::uint64_t sequence = 0;
   std::uint8_t axis_mask = 0xFF;  ///< bit i: group axis i is addressed (move, jog, gains)
-  std::array<double, drivers::kMaxAxes> target_rad{};       ///< move: targets of the masked axes
-  std::array<double, drivers::kMaxAxes> velocity_rad_s{};   ///< jog: velocities of the masked axes
+  std::array<double, rt::kMaxAxes> target_rad{};       ///< move: targets of the masked axes
+  std::array<double, rt::kMaxAxes> velocity_rad_s{};   ///< jog: velocities of the masked axes
   double duration_s = 0.0;                                  ///< move: at least this long
   std::int64_t deadline_ns = 0;                             ///< jog: deadman, relative to receipt
   struct Gains {
@@ -43,8 +44,12 @@ struct GroupCommand {
   double velocity_limit_rad_s = 0.0, acceleration_limit_rad_s2 = 0.0, jerk_limit_rad_s3 = 0.0;
   std::uint8_t waypoint_count = 0;
   std::array<double, kMaxWaypoints> waypoint_time_s{};  ///< strictly increasing, > 0
-  std::array<std::array<double, drivers::kMaxAxes>, kMaxWaypoints> waypoint_rad{};
+  std::array<std::array<double, rt::kMaxAxes>, kMaxWaypoints> waypoint_rad{};
   std::uint8_t law_index = 0;  ///< set-law: index into the group's prepared laws
 };
+
+static_assert(static_cast<std::size_t>(control::kMaxWaypoints) == GroupCommand::kMaxWaypoints + 1,
+              "the path planner holds a trajectory command's waypoints and the start");
+static_assert(rt::kMaxAxes <= 8 * sizeof(GroupCommand::axis_mask), "one mask bit per axis");
 
 }  // namespace motion::daemon

@@ -10,20 +10,21 @@
 #include "daemon/cycle/flight_recorder.hpp"
 #include "daemon/cycle/group_command.hpp"
 #include "drivers/bus.hpp"
+#include "rt/capacities.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/spsc_queue.hpp"
 
 namespace motion::daemon {
 
-using CommandQueue = rt::SpscQueue<GroupCommand, 64>;
-using SampleQueue = rt::SpscQueue<CycleSample, 4096>;
+using CommandQueue = rt::SpscQueue<GroupCommand, rt::kCommandQueueDepth>;
+using SampleQueue = rt::SpscQueue<CycleSample, rt::kSampleQueueDepth>;
 
-/// The work of one cycle (DESIGN.md): receive from every bus, drain commands, run every group
+/// The work of one cycle (docs/design.md): receive from every bus, drain commands, run every group
 /// (safety, trajectory at t_k, law, limits), transmit to every bus, push one sample per group.
 /// Everything is built and bound before activation; `run_cycle` only walks fixed arrays.
 class MotionCycle final : public rt::CycleTask {
  public:
-  static constexpr std::size_t kMaxCommandsPerCycle = 16;
+  static constexpr std::size_t kMaxCommandsPerCycle = rt::kCommandsPerCycle;
 
   MotionCycle(std::vector<std::unique_ptr<drivers::Bus>> buses, std::vector<std::unique_ptr<AxisGroup>> groups);
 

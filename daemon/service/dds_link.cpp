@@ -1,17 +1,25 @@
 #include "daemon/service/dds_link.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "config/hash.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "daemon/cycle/trajectory_command.hpp"
+#include "dds/command_types.hpp"
 #include "dds/motiond_dds.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "rt/clock.hpp"
 
 namespace motion::daemon {
+
+// The layers agree on their capacities (rt/capacities.hpp).
+static_assert(dds::kMaxAxes == rt::kMaxAxes, "a telemetry sample holds every axis of a group");
+static_assert(dds::kMaxWaypoints <= GroupCommand::kMaxWaypoints, "every trajectory DDS accepts fits one command");
+
 namespace {
 
 dds::GroupState wire_state(GroupState s, bool moving) {
@@ -51,7 +59,7 @@ dds::MotiondDdsSetup make_setup(const config::Config& c) {
     s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
                                  a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
   }
-  s.validation.laws = prepared_laws(c, g);
+  for (const config::LawKind law : prepared_laws(c, g)) s.validation.laws.emplace_back(config::word_of(law));
   return s;
 }
 
@@ -65,7 +73,7 @@ control::MotionShape shape_of(dds::TrajectoryType t) {
 }
 
 /// A validated network command as the cycle takes it; false when the cycle has no such command.
-bool translate(const dds::Command& in, std::size_t axis_count, const std::vector<std::string>& laws, GroupCommand& out) {
+bool translate(const dds::Command& in, std::size_t axis_count, const std::vector<config::LawKind>& laws, GroupCommand& out) {
   out = GroupCommand{};
   out.group = 0;
   out.sequence = in.request_id;
@@ -108,15 +116,14 @@ bool translate(const dds::Command& in, std::size_t axis_count, const std::vector
         for (std::size_t i = 0; i < in.axis_count; ++i) out.waypoint_rad[w][in.axes[i]] = in.waypoints[w].positions_rad[i];
       }
       return true;
-    case dds::CommandKind::kSetLaw:
-      for (std::size_t k = 0; k < laws.size(); ++k) {
-        if (laws[k] == in.law.data()) {
-          out.type = GroupCommand::Type::kSetLaw;
-          out.law_index = static_cast<std::uint8_t>(k);
-          return true;
-        }
-      }
-      return false;  // validation knows the same list; never here
+    case dds::CommandKind::kSetLaw: {
+      const std::optional<config::LawKind> law = config::parse_word<config::LawKind>(in.law.data());
+      const auto it = law ? std::find(laws.begin(), laws.end(), *law) : laws.end();
+      if (it == laws.end()) return false;  // validation knows the same list; never here
+      out.type = GroupCommand::Type::kSetLaw;
+      out.law_index = static_cast<std::uint8_t>(it - laws.begin());
+      return true;
+    }
   }
   return false;
 }
@@ -226,7 +233,7 @@ void DdsLink::tick() {
   report->drops.command = commands_dropped_;
   report->config_hash = config_hash_;
   report->version = "motiond 0.1.0";
-  report->law = law_index_ < laws_.size() ? laws_[law_index_] : laws_.front();
+  report->law = config::word_of(law_index_ < laws_.size() ? laws_[law_index_] : laws_.front());
   report->group_state = wire_state(last_state_, moving_);
   dds_->publish_stats(*report);
   dds_->flush();

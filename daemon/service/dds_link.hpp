@@ -43,7 +43,7 @@ class DdsLink {
   rt::CycleLoop& loop_;
   MotionCycle& cycle_;
   std::string config_hash_;
-  std::vector<std::string> laws_;  ///< the group's prepared laws; samples name the active one
+  std::vector<config::LawKind> laws_;  ///< the group's prepared laws; samples name the active one
   std::uint8_t law_index_ = 0;
   /// Whether a trajectory can be followed from the group's latest reference: answered to the
   /// client before the command is queued (the cycle checks again, from where it then is).

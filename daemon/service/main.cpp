@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "config/loader.hpp"
+#include "config/kinds.hpp"
 #include "daemon/assembly/config_checks.hpp"
 #include "daemon/service/runtime.hpp"
 
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   } catch (const motion::config::ConfigException& e) {
     return print_errors(e);
   }
-  if (!clock.empty()) config.clock = clock;
+  if (!clock.empty()) config.clock = *motion::config::parse_word<motion::config::ClockKind>(clock);  // CLI11 checked the word
   spdlog::set_level(spdlog::level::from_str(log_level.empty() ? config.log.level : log_level));
   spdlog::info("configuration: {}", config.source);
 

@@ -13,10 +13,11 @@
 
 #include "config/hash.hpp"
 #include "daemon/assembly/assembly.hpp"
+#include "daemon/cycle/stall_hook.hpp"
 #include "daemon/service/dds_link.hpp"
+#include "daemon/service/naming.hpp"
 #include "daemon/service/rt_self_check.hpp"
 #include "daemon/service/service_link.hpp"
-#include "daemon/cycle/stall_hook.hpp"
 #include "daemon/service/summary.hpp"
 #include "daemon/service/supervisor.hpp"
 #include "rt/clock.hpp"
@@ -87,8 +88,10 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   }
 
   std::unique_ptr<rt::Clock> clock;
-  if (config.clock == "sim") clock = std::make_unique<rt::SimClock>();
-  else clock = std::make_unique<rt::MonotonicClock>();
+  switch (config.clock) {
+    case config::ClockKind::kSim: clock = std::make_unique<rt::SimClock>(); break;
+    case config::ClockKind::kReal: clock = std::make_unique<rt::MonotonicClock>(); break;
+  }
   StallHook stall(*cycle, static_cast<std::uint64_t>(config.rt.test_stall_after_cycles));
   const bool stall_hook = config.rt.test_stall_after_cycles > 0;
   if (stall_hook) spdlog::warn("TEST HOOK rt.test_stall_after_cycles: the loop stalls after {} cycles", config.rt.test_stall_after_cycles);
@@ -138,7 +141,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   }
 
   spdlog::info("motiond running: {} Hz, {} bus(es), {} group(s), clock {}{}", 1e9 / static_cast<double>(loop.config().period_ns),
-               cycle->bus_count(), cycle->group_count(), config.clock,
+               cycle->bus_count(), cycle->group_count(), config::word_of(config.clock),
                options.duration_s > 0 ? fmt::format(", for {} s", options.duration_s) : std::string{});
   go.store(1, std::memory_order_release);
 

@@ -15,12 +15,7 @@ namespace {
 
 constexpr const char* kName = "fuzz.yaml";
 
-std::size_t gain_sets(const motion::config::GroupConfig& g) {
-  if (g.law == "pid") return g.pid.gains.size();
-  if (g.law == "ctc") return g.ctc.gains.size();
-  if (g.law == "robust_ctc") return g.robust_ctc.gains.size();
-  return g.adaptive_ctc.gains.size();
-}
+std::size_t gain_sets(const motion::config::GroupConfig& g) { return motion::config::gain_sets(g, g.law); }
 
 }  // namespace
 

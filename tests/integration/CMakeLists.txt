@@ -27,3 +27,9 @@ motion_test(motiond_dds_test LABELS integration
 target_compile_definitions(motiond_dds_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>"
   MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
 add_dependencies(motiond_dds_test motiond motionctl)
+
+# The cycle as the assembly builds it, on in-process buses: drive modes on a CANopen segment of
+# simulated nodes, and bumpless enable (on the simulated arm and on an axis that coasts).
+motion_test(daemon_cycle_test LABELS integration
+  SOURCES can_drive_modes_test.cpp bumpless_enable_test.cpp
+  LIBS motion_daemon motion_drive_sim_node)

@@ -78,10 +78,10 @@ namespace {
 
 // The CAN examples need a CAN interface to run; here they must at least be valid.
 TEST(CanExampleConfig, IsValid) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(MOTION_EXAMPLES_DIR) + "/can")) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(MOTION_EXAMPLES_DIR) / "can")) {
     if (entry.path().extension() != ".yaml") continue;
     const config::Config cfg = config::load_file(entry.path().string(), daemon::config_checks());
-    EXPECT_EQ(cfg.buses.front().backend, "canopen") << entry.path();
+    EXPECT_EQ(cfg.buses.front().backend, config::BackendKind::kCanOpen) << entry.path();
   }
 }
 

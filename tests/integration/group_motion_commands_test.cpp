@@ -176,7 +176,8 @@ TEST(GroupMotionCommands, AMoveKeepsTheBoundAndShapeItAsksFor) {
 TEST(GroupMotionCommands, SetLawOnlyWhileDisabled) {
   config::Config cfg = default_without_program();
   cfg.groups[0].ctc.gains = {{30.0, 1.0}, {30.0, 1.0}};  // computed torque prepared beside PID
-  ASSERT_EQ(daemon::prepared_laws(cfg, cfg.groups[0]), (std::vector<std::string>{"pid", "ctc"}));
+  ASSERT_EQ(daemon::prepared_laws(cfg, cfg.groups[0]),
+            (std::vector<config::LawKind>{config::LawKind::kPid, config::LawKind::kCtc}));
   GroupCommand to_ctc = command(GroupCommand::Type::kSetLaw, 1);
   to_ctc.law_index = 1;
   GroupCommand to_ctc_again = to_ctc;

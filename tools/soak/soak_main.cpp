@@ -20,6 +20,7 @@
 
 #include "config/loader.hpp"
 #include "daemon/assembly/assembly.hpp"
+#include "daemon/service/naming.hpp"
 #include "daemon/service/service_link.hpp"
 #include "daemon/service/supervisor.hpp"
 #include "rt/clock.hpp"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
 
   motion::config::Config config =
       config_path.empty() ? motion::config::load_embedded_default() : motion::config::load_file(config_path);
-  config.clock = clock_name;
+  config.clock = *motion::config::parse_word<motion::config::ClockKind>(clock_name);
   config.rt.priority = 0;
   config.recorder.cycles = 200;
   const auto dump_dir = std::filesystem::temp_directory_path() / ("motion-soak-" + std::to_string(getpid()));
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<motion::rt::Clock> clock;
   motion::rt::SimClock* sim = nullptr;
-  if (clock_name == "sim") {
+  if (config.clock == motion::config::ClockKind::kSim) {
     auto c = std::make_unique<motion::rt::SimClock>();
     sim = c.get();
     clock = std::move(c);

@@ -1,4 +1,4 @@
-#include "daemon/assembly/canopen_factory.hpp"
+#include "daemon/assembly/buses/canopen_bus_factory.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -13,12 +13,6 @@ namespace motion::daemon {
 namespace {
 
 using drivers::canopen::CanOpenPdoParams;
-
-drivers::OperatingMode mode_of(const std::string& m) {
-  if (m == "csp") return drivers::OperatingMode::kCyclicSyncPosition;
-  if (m == "csv") return drivers::OperatingMode::kCyclicSyncVelocity;
-  return drivers::OperatingMode::kCyclicSyncTorque;
-}
 
 rt::Nanos ms(double v) { return rt::from_seconds(v * 1e-3); }
 
@@ -44,6 +38,15 @@ std::string reason_after(const std::string& what, const std::string& origin) {
 
 }  // namespace
 
+drivers::OperatingMode operating_mode(config::DriveMode mode) noexcept {
+  switch (mode) {
+    case config::DriveMode::kCsp: return drivers::OperatingMode::kCyclicSyncPosition;
+    case config::DriveMode::kCsv: return drivers::OperatingMode::kCyclicSyncVelocity;
+    case config::DriveMode::kCst: return drivers::OperatingMode::kCyclicSyncTorque;
+  }
+  return drivers::OperatingMode::kCyclicSyncTorque;
+}
+
 drivers::canopen::CanOpenBusParams canopen_params(const config::Config& c, const config::BusConfig& b) {
   drivers::canopen::CanOpenBusParams p;
   p.name = b.name;
@@ -64,7 +67,7 @@ drivers::canopen::CanOpenBusParams canopen_params(const config::Config& c, const
     drivers::canopen::CanOpenAxisParams ax;
     ax.name = a.name;
     ax.node_id = static_cast<std::uint8_t>(a.can.node_id);
-    ax.mode = mode_of(a.can.mode);
+    ax.mode = operating_mode(a.can.mode);
     ax.scaling.counts_per_rev = a.encoder_counts_per_rev;
     ax.scaling.gear_ratio = a.can.gear_ratio;
     ax.scaling.rated_torque_mnm = static_cast<std::uint32_t>(a.can.rated_torque_mnm);
@@ -91,11 +94,14 @@ drivers::canopen::CanOpenBusParams canopen_params(const config::Config& c, const
   return p;
 }
 
-std::unique_ptr<drivers::Bus> make_canopen_bus(const config::Config& c, const config::BusConfig& b) {
+std::unique_ptr<drivers::Bus> make_canopen_bus(const config::Config& c, const config::BusConfig& b, const Transports& t) {
   const drivers::canopen::CanOpenBusParams p = canopen_params(c, b);
   try {
-    return std::make_unique<drivers::canopen::CanOpenBus>(
-        p, std::make_unique<drivers::canopen::SocketCanPort>(b.interface, drivers::canopen::SocketCanPort::Options{true, true}));
+    std::unique_ptr<drivers::canopen::CanPort> port =
+        t.can_port ? t.can_port(b)
+                   : std::make_unique<drivers::canopen::SocketCanPort>(b.interface,
+                                                                       drivers::canopen::SocketCanPort::Options{true, true});
+    return std::make_unique<drivers::canopen::CanOpenBus>(p, std::move(port));
   } catch (const std::exception& e) {
     throw std::runtime_error("bus '" + b.name + "': " + e.what());
   }
@@ -106,7 +112,7 @@ std::vector<config::Finding> check_canopen_buses(const config::Config& c) {
   std::vector<config::Finding> found;
   for (std::size_t bi = 0; bi < c.buses.size(); ++bi) {
     const config::BusConfig& b = c.buses[bi];
-    if (b.backend != "canopen") continue;
+    if (b.backend != config::BackendKind::kCanOpen) continue;
     const std::size_t before = found.size();
     drivers::canopen::CanOpenBusParams p;
     try {

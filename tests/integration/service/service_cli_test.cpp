@@ -174,7 +174,7 @@ TEST(ServiceCli, ConfigHashIsLoggedAtStart) {
   Child c = spawn({"--config", cfg, "--clock", "sim", "--duration", "0.2"}, d / "log");
   ASSERT_EQ(wait_exit(c), 0);
   motion::config::Config loaded = motion::config::load_file(cfg);
-  loaded.clock = "sim";  // the command line's override is part of what runs
+  loaded.clock = motion::config::ClockKind::kSim;  // the command line's override is part of what runs
   const std::string expected = motion::config::config_hash(loaded);
   EXPECT_NE(read_all(c.log).find("config hash " + expected), std::string::npos) << read_all(c.log);
 }

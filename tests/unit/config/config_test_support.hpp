@@ -30,6 +30,15 @@ inline std::string default_text() { return std::string(embedded_default_yaml());
 
 /// `text` with the single occurrence of `from` replaced; fails the test if it is not unique,
 /// so an edit of motiond.yaml cannot silently make a test edit nothing.
+/// a followed by b. Reserved first: GCC 12 reads `std::string(literal) + literal`, inlined, as a
+/// copy into the 16-byte local buffer and warns (-Wstringop-overflow, a known false positive).
+inline std::string concat(std::string_view a, std::string_view b) {
+  std::string out;
+  out.reserve(a.size() + b.size());
+  out.append(a).append(b);
+  return out;
+}
+
 inline std::string replace_once(const std::string& text, std::string_view from,
                                 std::string_view to) {
   const auto at = text.find(from);

@@ -1,5 +1,7 @@
 // Checks that span sections, each at the value that breaks it.
 
+#include <cstdio>
+
 #include "config_test_support.hpp"
 
 namespace motion::config {
@@ -168,6 +170,30 @@ TEST(CrossCheck, AtMostTheProcessImageOfAxes) {
   expect_error(errors, "axes", locate(yaml, "- {name: j0"),
                "at most " + std::to_string(kMaxAxes) + " axes are supported, got " +
                    std::to_string(kMaxAxes + 1));
+}
+
+/// The embedded default with a program of `count` waypoints, k-th at [k/1000, 0].
+std::string program_of(std::size_t count) {
+  std::string points;
+  for (std::size_t k = 0; k < count; ++k) {
+    char point[32];
+    std::snprintf(point, sizeof point, "    - [%.3f, 0.0]\n", static_cast<double>(k) / 1000.0);
+    points += point;
+  }
+  return replace_once(default_text(), "    - [0.0, 0.0]\n    - [1.0, -1.2]\n    - [-0.5, 0.8]\n", points);
+}
+
+TEST(CrossCheck, AProgramBeyondItsCapacityIsRefusedAtTheFirstWaypointTooMany) {
+  // The cycle holds kMaxProgramWaypoints; more would be cut, so the load refuses them.
+  const std::string yaml = program_of(1000);
+  char first_extra[32];
+  std::snprintf(first_extra, sizeof first_extra, "[%.3f, 0.0]", static_cast<double>(kMaxProgramWaypoints) / 1000.0);
+  expect_single_error(yaml, locate(yaml, first_extra), "program.waypoints[" + std::to_string(kMaxProgramWaypoints) + "]",
+                      "the program holds at most " + std::to_string(kMaxProgramWaypoints) + " waypoints, got 1000");
+}
+
+TEST(CrossCheck, AProgramAtItsCapacityLoads) {
+  EXPECT_TRUE(errors_of(program_of(kMaxProgramWaypoints)).empty()) << test::dump(errors_of(program_of(kMaxProgramWaypoints)));
 }
 
 }  // namespace

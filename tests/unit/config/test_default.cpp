@@ -33,7 +33,7 @@ TEST(EmbeddedDefault, EveryFieldEqualsTheYaml) {
   const YAML::Node y = YAML::LoadFile(default_path());
   const Config c = load_embedded_default();
 
-  EXPECT_EQ(c.clock, y["clock"].as<std::string>());
+  EXPECT_EQ(word_of(c.clock), y["clock"].as<std::string>());
   const YAML::Node rt = y["rt"];
   EXPECT_EQ(c.rt.period_us, rt["period_us"].as<std::int64_t>());
   EXPECT_EQ(c.rt.shift_us, rt["shift_us"].as<std::int64_t>());
@@ -71,8 +71,8 @@ TEST(EmbeddedDefault, EveryFieldEqualsTheYaml) {
   for (std::size_t i = 0; i < c.buses.size(); ++i) {
     const YAML::Node b = y["buses"][i];
     EXPECT_EQ(c.buses[i].name, b["name"].as<std::string>());
-    EXPECT_EQ(c.buses[i].backend, b["backend"].as<std::string>());
-    EXPECT_EQ(c.buses[i].plant, b["plant"].as<std::string>());
+    EXPECT_EQ(word_of(c.buses[i].backend), b["backend"].as<std::string>());
+    EXPECT_EQ(word_of(c.buses[i].plant), b["plant"].as<std::string>());
     EXPECT_EQ(c.buses[i].substeps, b["substeps"].as<int>());
     EXPECT_EQ(c.buses[i].axes, b["axes"].as<std::vector<std::string>>());
   }
@@ -83,9 +83,9 @@ TEST(EmbeddedDefault, EveryFieldEqualsTheYaml) {
     const GroupConfig& cg = c.groups[i];
     EXPECT_EQ(cg.name, g["name"].as<std::string>());
     EXPECT_EQ(cg.axes, g["axes"].as<std::vector<std::string>>());
-    EXPECT_EQ(cg.law, g["law"].as<std::string>());
+    EXPECT_EQ(word_of(cg.law), g["law"].as<std::string>());
     EXPECT_EQ(cg.velocity_filter_hz, num(g["velocity_filter_hz"]));
-    EXPECT_EQ(cg.pid.anti_windup, g["pid"]["anti_windup"].as<std::string>());
+    EXPECT_EQ(word_of(cg.pid.anti_windup), g["pid"]["anti_windup"].as<std::string>());
     EXPECT_EQ(cg.pid.gravity_feedforward, g["pid"]["gravity_feedforward"].as<bool>());
     const YAML::Node gains = g["pid"]["gains"];
     ASSERT_EQ(cg.pid.gains.size(), gains.size());

@@ -8,7 +8,7 @@
 namespace motion::config {
 namespace {
 
-std::string examples_dir() { return std::string(MOTION_CONFIG_SOURCE_DIR) + "/examples"; }
+std::string examples_dir() { return MOTION_CONFIG_SOURCE_DIR "/examples"; }
 
 TEST(Examples, EveryExampleLoads) {
   std::size_t count = 0;

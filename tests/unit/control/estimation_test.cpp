@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "control/estimation/filtered_difference.hpp"
@@ -64,6 +65,37 @@ TEST(VelocityEstimation, FilteredDifferenceConvergesToAConstantVelocity) {
     f.update(q);
   }
   EXPECT_NEAR(f.velocity()[0], 0.5, 1e-9);
+}
+
+TEST(VelocityEstimation, TheFilteredDifferenceIsTheExactLowPassWhateverTheSampleSpacing) {
+  // A ramp whose slope steps from 0 to v1 at t = 0, sampled at irregular (seeded) instants: every
+  // difference is exactly v1, and the first-order low-pass of a step, solved exactly over each
+  // interval, is v1 (1 − e^(−ωc t)) at every sample, independent of how the samples fall.
+  const double fc = 30.0, v1 = 0.8;
+  FilteredDifference g(1, fc, 1e-3);
+  g.update(0, 0.0, 0.0);  // the first sample, at the kink
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> spacing(0.2e-3, 3e-3);
+  double t = 0.0;
+  const double omega_c = 2.0 * std::numbers::pi * fc;
+  for (int k = 0; k < 200; ++k) {
+    const double h = spacing(rng);
+    t += h;
+    g.update(0, v1 * t, h);
+    ASSERT_NEAR(g.velocity()[0], v1 * (1.0 - std::exp(-omega_c * t)), 1e-12) << "sample " << k << " at " << t << " s";
+  }
+}
+
+TEST(VelocityEstimation, AMissedSampleIsNotReadAsAChangeOfSpeed) {
+  // Constant speed, one sample lost: the next difference spans two periods and stays exact.
+  FilteredDifference f(1, 100.0, 1e-3);
+  const double v = 0.5;
+  f.update(0, 0.0, 0.0);
+  for (int k = 1; k <= 500; ++k) f.update(0, v * k * 1e-3, 1e-3);
+  const double before = f.velocity()[0];
+  f.update(0, v * 502 * 1e-3, 2e-3);  // sample 501 never arrived
+  EXPECT_NEAR(f.velocity()[0], before, 1e-12);
+  EXPECT_NEAR(f.velocity()[0], v, 1e-9);
 }
 
 TEST(VelocityEstimation, BadSettingsAreRejected) {

@@ -2,6 +2,10 @@
 // growing, and the recovery after saturation must overshoot less than plain integration.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+#include <string>
+
 #include "control/laws/pid.hpp"
 
 namespace motion::control {
@@ -113,6 +117,55 @@ TEST(Pid, NonFiniteInputZeroesTheOutput) {
   JointVector tau(1);
   EXPECT_EQ(pid.update(ref, s, 1e-3, tau), LawStatus::kNonFinite);
   EXPECT_EQ(tau[0], 0.0);
+}
+
+PidConfig valid_two_axis_config() {
+  PidConfig cfg;
+  cfg.axis[0] = {100.0, 10.0, 5.0, 0.0};
+  cfg.axis[1] = {50.0, 0.0, 2.0, 0.0};
+  cfg.torque_limit_nm.setConstant(2, 20.0);
+  return cfg;
+}
+
+TEST(PidGains, TheConstructorRefusesWhatTheOtherLawsRefuse) {
+  EXPECT_NO_THROW(PidController(2, valid_two_axis_config(), nullptr));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto refused = [](const PidConfig& cfg, const char* why) {
+    try {
+      PidController pid(2, cfg, nullptr);
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("pid: axis"), std::string::npos) << why << ": " << e.what();
+    }
+  };
+  PidConfig c = valid_two_axis_config();
+  c.axis[1].kp = -1.0;
+  refused(c, "negative kp");
+  c = valid_two_axis_config();
+  c.axis[0].kd = nan;
+  refused(c, "NaN kd");
+  c = valid_two_axis_config();
+  c.axis[0].ki = std::numeric_limits<double>::infinity();
+  refused(c, "infinite ki");
+  c = valid_two_axis_config();
+  c.torque_limit_nm[1] = 0.0;
+  refused(c, "zero torque limit");
+  c = valid_two_axis_config();
+  c.torque_limit_nm.setConstant(1, 20.0);
+  EXPECT_THROW(PidController(2, c, nullptr), std::invalid_argument) << "one limit for two axes";
+  EXPECT_THROW(PidController(0, valid_two_axis_config(), nullptr), std::invalid_argument);
+}
+
+TEST(PidGains, SetGainsKeepsTheRunningGainsWhenTheNewOnesWouldBeRefused) {
+  PidController pid(2, valid_two_axis_config(), nullptr);
+  PidConfig bad = valid_two_axis_config();
+  bad.axis[0].kp = -5.0;
+  EXPECT_FALSE(pid.set_gains(bad));
+  EXPECT_EQ(pid.config().axis[0].kp, 100.0);
+  PidConfig good = valid_two_axis_config();
+  good.axis[0].kp = 200.0;
+  EXPECT_TRUE(pid.set_gains(good));
+  EXPECT_EQ(pid.config().axis[0].kp, 200.0);
 }
 
 }  // namespace

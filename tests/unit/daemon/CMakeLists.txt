@@ -10,4 +10,11 @@ motion_test(flight_recorder_test LABELS unit
 
 motion_test(flight_recorder_alloc_test LABELS unit
   SOURCES flight_recorder_alloc_test.cpp
-  LIBS motion_daemon motion_alloc_trap)
+  LIBS motion_cycle motion_alloc_trap)
+
+# daemon/cycle reaches rt/, control/, drivers/, Eigen and the standard library only: its own
+# includes and every header the compiler reaches from its sources.
+add_test(NAME cycle_includes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycle_includes_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
+          ${EIGEN3_INCLUDE_DIR})
+set_tests_properties(cycle_includes PROPERTIES LABELS unit TIMEOUT 120)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "config/loader.hpp"
-#include "daemon/assembly/canopen_factory.hpp"
+#include "daemon/assembly/buses/canopen_bus_factory.hpp"
 #include "daemon/assembly/config_checks.hpp"
 #include "drivers/canopen/bus_load.hpp"
 #include "drivers/canopen/canopen_bus.hpp"
@@ -14,11 +14,12 @@
 namespace motion::daemon {
 namespace {
 
+using config::test::concat;
 using config::test::locate;
 using config::test::read_text;
 using config::test::replace_once;
 
-std::string example() { return read_text(std::string(MOTION_CONFIG_SOURCE_DIR) + "/examples/can/three_drives.yaml"); }
+std::string example() { return read_text(MOTION_CONFIG_SOURCE_DIR "/examples/can/three_drives.yaml"); }
 
 std::vector<config::ConfigError> errors_of(const std::string& yaml) {
   try {
@@ -34,7 +35,7 @@ constexpr const char* kZ = "can: {node_id: 3, mode: csp, rated_torque_mnm: 1000,
 TEST(CanOpenConfigCheck, TheExampleIsValid) { EXPECT_TRUE(errors_of(example()).empty()); }
 
 TEST(CanOpenConfigCheck, AMappingWithoutTheModesTargetIsAnErrorAtTheAxisCanSection) {
-  const std::string yaml = replace_once(example(), kZ, std::string(kZ) + ", rpdos: [[[24640, 0]]]");
+  const std::string yaml = replace_once(example(), kZ, concat(kZ, ", rpdos: [[[24640, 0]]]"));
   const auto errors = errors_of(yaml);
   ASSERT_EQ(errors.size(), 1u) << config::test::dump(errors);
   EXPECT_EQ(errors[0].key, "axes[2].can");
@@ -46,7 +47,7 @@ TEST(CanOpenConfigCheck, AMappingWithoutTheModesTargetIsAnErrorAtTheAxisCanSecti
 TEST(CanOpenConfigCheck, APdoOverEightBytesIsAnErrorAtThatPdo) {
   // controlword (2) + target position (4) + target velocity (4) = 10 bytes
   const std::string yaml =
-      replace_once(example(), kZ, std::string(kZ) + ", rpdos: [[[24640, 0], [24698, 0], [24831, 0]]]");
+      replace_once(example(), kZ, concat(kZ, ", rpdos: [[[24640, 0], [24698, 0], [24831, 0]]]"));
   const auto errors = errors_of(yaml);
   ASSERT_EQ(errors.size(), 1u) << config::test::dump(errors);
   EXPECT_EQ(errors[0].key, "axes[2].can.rpdos[0]");

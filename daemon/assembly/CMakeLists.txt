@@ -1,0 +1,2 @@
+motion_library(NAME motion_assembly DEPS motion_cycle motion_config motion_control_io motion_drivers)
+motion_eigen_pch(motion_assembly REUSE motion_control)

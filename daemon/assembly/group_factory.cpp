@@ -1,0 +1,92 @@
+#include "daemon/assembly/group_factory.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "control/models/independent_axes.hpp"
+#include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/buses/canopen_bus_factory.hpp"
+#include "daemon/assembly/law_factory.hpp"
+#include "daemon/assembly/plant_factory.hpp"
+
+namespace motion::daemon {
+
+std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
+  for (const auto& b : c.buses) {
+    if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) == b.axes.end()) continue;
+    if (b.backend == config::BackendKind::kSim || b.plant == config::PlantKind::kChain) {
+      return b.axes == g.axes ? make_model(c, b) : nullptr;
+    }
+    std::vector<double> inertia;
+    for (const auto& name : g.axes) {
+      const config::AxisConfig& a = find_axis(c, name);
+      if (a.inertia_kgm2 <= 0.0) return nullptr;
+      inertia.push_back(a.inertia_kgm2);
+    }
+    return std::make_unique<control::IndependentAxes>(inertia);
+  }
+  return nullptr;
+}
+
+GroupParams group_params(const config::Config& c, std::size_t index) {
+  const config::GroupConfig& g = c.groups.at(index);
+  if (g.axes.empty() || g.axes.size() > rt::kMaxAxes) {
+    throw std::runtime_error("group '" + g.name + "': needs 1.." + std::to_string(rt::kMaxAxes) + " axes");
+  }
+  GroupParams gp;
+  gp.name = g.name;
+  gp.index = static_cast<std::uint8_t>(index);
+  gp.dof = static_cast<Eigen::Index>(g.axes.size());
+  gp.period_ns = c.rt.period_us * rt::kNanosPerMicro;
+  gp.velocity_filter_hz = g.velocity_filter_hz;
+  for (std::size_t i = 0; i < g.axes.size(); ++i) {
+    const config::AxisConfig& a = find_axis(c, g.axes[i]);
+    AxisLimits& l = gp.limits[i];
+    l.position_min_rad = a.position_min_rad;
+    l.position_max_rad = a.position_max_rad;
+    l.velocity_rad_s = a.velocity_limit_rad_s;
+    l.acceleration_rad_s2 = a.acceleration_limit_rad_s2;
+    l.jerk_rad_s3 = a.jerk_limit_rad_s3;
+    l.torque_nm = a.torque_limit_nm;
+    l.following_error_rad = a.following_error_limit_rad;
+    l.following_error_velocity_gain_s = a.following_error_velocity_gain_s;
+    l.velocity_fault_rad_s = a.velocity_fault_rad_s;
+    for (const auto& b : c.buses) {
+      if (std::find(b.axes.begin(), b.axes.end(), a.name) == b.axes.end()) continue;
+      // A drive on a CANopen bus runs its configured mode; a simulated drive takes the law's torque.
+      if (b.backend == config::BackendKind::kCanOpen) gp.modes[i] = operating_mode(a.can.mode);
+      // The group holds its axes to the same staleness rule as their bus (docs/faults.md row 5).
+      gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));
+    }
+  }
+  if (c.program.enabled && c.program.group == g.name) {
+    ProgramParams& p = gp.program;
+    if (c.program.waypoints.size() > p.waypoints.size()) {
+      // The loader refuses this at the line of the first waypoint too many; never cut silently.
+      throw std::runtime_error("program: " + std::to_string(c.program.waypoints.size()) + " waypoints, at most " +
+                               std::to_string(p.waypoints.size()));
+    }
+    p.enabled = true;
+    p.auto_enable = c.program.auto_enable;
+    p.repeat = c.program.repeat;
+    p.move_time_s = c.program.move_time_s;
+    p.dwell_s = c.program.dwell_s;
+    p.waypoint_count = c.program.waypoints.size();
+    for (std::size_t w = 0; w < p.waypoint_count; ++w) {
+      for (std::size_t i = 0; i < c.program.waypoints[w].size() && i < rt::kMaxAxes; ++i) {
+        p.waypoints[w][i] = c.program.waypoints[w][i];
+      }
+    }
+  }
+  return gp;
+}
+
+std::unique_ptr<AxisGroup> make_group(const config::Config& c, std::size_t index) {
+  const config::GroupConfig& g = c.groups.at(index);
+  const std::vector<config::LawKind> laws = prepared_laws(c, g);
+  auto group = std::make_unique<AxisGroup>(group_params(c, index), make_law(c, g, laws.front(), group_model(c, g)));
+  for (std::size_t k = 1; k < laws.size(); ++k) group->add_law(make_law(c, g, laws[k], group_model(c, g)));
+  return group;
+}
+
+}  // namespace motion::daemon

@@ -1,0 +1,2 @@
+motion_library(NAME motion_cycle DEPS motion_rt motion_control motion_drivers)
+motion_eigen_pch(motion_cycle REUSE motion_control)
