@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "drivers/canopen/can_error.hpp"
 #include "drivers/canopen/emcy.hpp"
@@ -12,16 +11,14 @@
 namespace motion::drivesim {
 
 using namespace drivers::canopen;
-using drivers::cia402::DriveState;
 
 namespace {
-constexpr rt::Nanos kSubstep = 100 * rt::kNanosPerMicro;
 constexpr std::uint32_t kDeviceType = 0x00020192;  // CiA 402 profile 0x0192, servo drive
 constexpr double kRatedTorqueMnm = 1000.0;          // 6076h default: 1 N m
 }  // namespace
 
 DriveNode::DriveNode(std::uint8_t node_id, const PlantParams& plant, const FaultFlags& flags, std::uint32_t seed)
-    : node_(node_id), plant_(plant), flags_(flags), rng_(seed), sdo_(node_id, *this) {
+    : node_(node_id), flags_(flags), rng_(seed), sdo_(node_id, *this), drive_(plant) {
   define(0x1000, 0, 4, kDeviceType, false);
   define(0x1001, 0, 1, 0, false);
   od_[key(0x1008, 0)] = Entry{0, 0, false, "motion-drive-sim"};
@@ -77,7 +74,14 @@ std::int64_t DriveNode::get(std::uint16_t i, std::uint8_t s) const {
 }
 void DriveNode::set(std::uint16_t i, std::uint8_t s, std::int64_t v) { od_[key(i, s)].value = v; }
 
-double DriveNode::rad_per_count() const { return 2.0 * std::numbers::pi / plant_.counts_per_rev; }
+drivers::cia402::DriveObjects DriveNode::objects() const {
+  drivers::cia402::DriveObjects o;
+  o.rated_torque_mnm = static_cast<std::uint32_t>(get(0x6076, 0));
+  o.quick_stop_decel_counts_s2 = get(0x6085, 0);
+  o.following_window_counts = get(0x6065, 0);
+  o.late_target_reached = flags_.late_target_reached;
+  return o;
+}
 
 std::uint32_t DriveNode::local_time_us(rt::Nanos now) const {
   const double local_ns = static_cast<double>(now) * (1.0 + flags_.drift_ppm * 1e-6) + flags_.offset_us * 1e3;
@@ -161,12 +165,12 @@ std::uint32_t DriveNode::read(std::uint16_t index, std::uint8_t sub, std::vector
   }
   std::int64_t v = it->second.value;
   switch (index) {
-    case 0x6041: v = dsm_.statusword(); break;
-    case 0x6061: v = mode_display_; break;
-    case 0x6064: v = std::llround(q_ / rad_per_count()); break;
-    case 0x606C: v = std::llround(v_ / rad_per_count()); break;
-    case 0x6077: v = std::llround(tau_ / (kRatedTorqueMnm * 1e-6)); break;
-    case 0x603F: v = error_code_; break;
+    case 0x6041: v = drive_.statusword(); break;
+    case 0x6061: v = drive_.mode_display(); break;
+    case 0x6064: v = std::llround(drive_.position_rad() / drive_.rad_per_count()); break;
+    case 0x606C: v = std::llround(drive_.velocity_rad_s() / drive_.rad_per_count()); break;
+    case 0x6077: v = std::llround(drive_.torque_nm() / (kRatedTorqueMnm * 1e-6)); break;
+    case 0x603F: v = drive_.error_code(); break;
     case 0x1001: v = error_register_; break;
     case 0x1013: v = local_time_us(last_now_); break;
     default: break;
@@ -208,7 +212,7 @@ std::uint32_t DriveNode::write(std::uint16_t index, std::uint8_t sub, const std:
       consumer_tripped_ = false;
       break;
     case 0x1017: heartbeat_ = HeartbeatProducer(v * rt::kNanosPerMilli); break;
-    case 0x6040: dsm_.on_controlword(static_cast<std::uint16_t>(v)); break;
+    case 0x6040: drive_.controlword(static_cast<std::uint16_t>(v)); break;
     case 0x2000: pending_fault_ = static_cast<int>(v); break;
     case 0x2001: heartbeat_stopped_ = v != 0; break;
     case 0x2002: suppress_left_ = static_cast<std::uint32_t>(v); break;
@@ -229,140 +233,59 @@ void DriveNode::send(CanPort& port, const CanFrame& f) {
 
 void DriveNode::power_up(rt::Nanos now, CanPort& port) {
   last_now_ = now;
-  plant_t_ = now;
   booted_at_ = now;
-  dsm_ = drivers::cia402::DeviceStateMachine{};
-  dsm_.power_up_done();
-  mode_display_ = static_cast<std::int8_t>(get(0x6060, 0));
+  drive_.power_up(now, static_cast<std::int8_t>(get(0x6060, 0)));
   nmt_ = NmtState::kPreOperational;
   send(port, make_heartbeat(node_, NmtState::kBootUp));
 }
 
 void DriveNode::raise_fault(std::uint16_t code, bool emcy, CanPort& port) {
-  error_code_ = code;
   error_register_ = 0x01;
-  dsm_.raise_fault();
-  qs_v_ref_ = v_;
+  drive_.raise_fault(code);
   if (emcy) send(port, make_emcy(node_, code, error_register_));
 }
 
 void DriveNode::connection_lost(CanPort& port) {
   switch (get(0x6007, 0)) {
     case 1: raise_fault(emcy_code::kHeartbeatError, false, port); break;
-    case 2: dsm_.on_controlword(drivers::cia402::controlword::kDisableVoltage); break;
-    case 3:
-      dsm_.on_controlword(dsm_.state() == DriveState::kOperationEnabled ? drivers::cia402::controlword::kQuickStop
-                                                                         : drivers::cia402::controlword::kDisableVoltage);
-      qs_v_ref_ = v_;
-      break;
+    case 2: drive_.controlword(drivers::cia402::controlword::kDisableVoltage); break;
+    case 3: drive_.quick_stop_or_disable(); break;
     default: break;
-  }
-}
-
-void DriveNode::advance_to(rt::Nanos now) {
-  const double dt = rt::to_seconds(kSubstep);
-  const double decel = static_cast<double>(get(0x6085, 0)) * rad_per_count();
-  const double rated_nm = static_cast<double>(get(0x6076, 0)) * 1e-3;
-  const double tau_max = plant_.torque_limit_permille * 1e-3 * rated_nm;
-  while (plant_t_ + kSubstep <= now) {
-    plant_t_ += kSubstep;
-    const DriveState s = dsm_.state();
-    if (static_cast<std::uint8_t>(s) != prev_state_) {
-      if (s == DriveState::kQuickStopActive || s == DriveState::kFaultReactionActive) qs_v_ref_ = v_;
-      if (s == DriveState::kOperationEnabled) {
-        integ_ = 0.0;
-      }
-      prev_state_ = static_cast<std::uint8_t>(s);
-    }
-    double tau = 0.0;
-    if (s == DriveState::kOperationEnabled) {
-      switch (mode_display_) {
-        case 8: {
-          const double v_ff = (target_q_ - prev_target_q_) / sync_interval_s_;
-          tau = plant_.position_kp * (target_q_ - q_) + plant_.position_kd * (v_ff - v_);
-          break;
-        }
-        case 9: {
-          const double err = target_v_ - v_;
-          integ_ += err * dt;
-          tau = plant_.velocity_kp * err + plant_.velocity_ki * integ_;
-          break;
-        }
-        default: tau = target_tau_; break;
-      }
-    } else if (s == DriveState::kQuickStopActive || s == DriveState::kFaultReactionActive) {
-      const double step = decel * dt;
-      qs_v_ref_ = std::abs(qs_v_ref_) <= step ? 0.0 : qs_v_ref_ - std::copysign(step, qs_v_ref_);
-      tau = plant_.inertia_kgm2 * 300.0 * (qs_v_ref_ - v_);
-      if (qs_v_ref_ == 0.0 && std::abs(v_) < 0.01) {
-        if (s == DriveState::kQuickStopActive) dsm_.quick_stop_done();
-        else dsm_.fault_reaction_done();
-      }
-    } else {
-      v_ = 0.0;  // brake engaged
-      tau_ = 0.0;
-      continue;
-    }
-    tau = std::clamp(tau, -tau_max, tau_max);
-    tau_ = tau;
-    const double friction = plant_.viscous_nms * v_ + plant_.coulomb_nm * std::tanh(v_ / 0.01);
-    v_ += (tau - friction) / plant_.inertia_kgm2 * dt;
-    q_ += v_ * dt;
   }
 }
 
 void DriveNode::on_sync(rt::Nanos now, CanPort& port) {
   if (nmt_ != NmtState::kOperational) return;
   ++sync_count_;
-  // The feed-forward velocity divides by the real SYNC interval: a late SYNC is not a fast target.
-  if (last_sync_ns_ != 0 && now > last_sync_ns_) {
-    sync_interval_s_ = std::clamp(rt::to_seconds(now - last_sync_ns_), 2e-4, 0.02);
-  }
-  last_sync_ns_ = now;
-  advance_to(now);
+  drivers::cia402::DriveTargets t;
+  const bool apply = rx_pending_;
   if (rx_pending_) {
     rx_pending_ = false;
     set(0x6040, 0, rx_.controlword);
-    dsm_.on_controlword(rx_.controlword);
+    t.controlword = rx_.controlword;
     for (const auto& m : rpdo_) {
       if (m.contains(PdoField::kModeOfOperation)) set(0x6060, 0, rx_.mode);
-      if (m.contains(PdoField::kTargetPosition)) {
-        prev_target_q_ = target_q_;
-        target_q_ = rx_.target_position * rad_per_count();
-      }
-      if (m.contains(PdoField::kTargetVelocity)) target_v_ = rx_.target_velocity * rad_per_count();
-      if (m.contains(PdoField::kTargetTorque)) {
-        target_tau_ = rx_.target_torque * 1e-6 * static_cast<double>(get(0x6076, 0));
-      }
+      t.has_position = t.has_position || m.contains(PdoField::kTargetPosition);
+      t.has_velocity = t.has_velocity || m.contains(PdoField::kTargetVelocity);
+      t.has_torque = t.has_torque || m.contains(PdoField::kTargetTorque);
     }
+    t.position_counts = rx_.target_position;
+    t.velocity_counts_s = rx_.target_velocity;
+    t.torque_permille = rx_.target_torque;
   }
-  if (dsm_.state() != DriveState::kOperationEnabled) {
-    target_q_ = prev_target_q_ = q_;  // a drive that is not enabled follows its own position
-  }
-  // The drive takes a new mode at the SYNC (a real one only while not producing torque in it).
-  const auto requested = static_cast<std::int8_t>(get(0x6060, 0));
-  if (requested >= 8 && requested <= 10) mode_display_ = requested;
-
+  const drivers::cia402::DriveSample s =
+      drive_.on_sync(now, apply ? &t : nullptr, static_cast<std::int8_t>(get(0x6060, 0)), objects());
   if (suppress_left_ > 0) {
     --suppress_left_;
     return;
   }
   RawInputs in;
-  std::uint16_t extra = 0;
-  const bool enabled = dsm_.state() == DriveState::kOperationEnabled;
-  if (enabled) extra |= 0x1000;  // drive follows the command value
-  const bool at_target = std::abs(target_q_ - q_) < 100 * rad_per_count() && std::abs(v_) < 0.05;
-  target_reached_delay_ = at_target ? target_reached_delay_ + 1 : 0;
-  if (at_target && (!flags_.late_target_reached || target_reached_delay_ > 50)) extra |= 0x0400;
-  if (enabled && mode_display_ == 8 && std::abs(target_q_ - q_) > static_cast<double>(get(0x6065, 0)) * rad_per_count()) {
-    extra |= 0x2000;  // following error
-  }
-  in.statusword = dsm_.statusword(extra);
-  in.mode_display = mode_display_;
-  in.position = static_cast<std::int32_t>(std::llround(q_ / rad_per_count()));
-  in.velocity = static_cast<std::int32_t>(std::llround(v_ / rad_per_count()));
-  in.torque = static_cast<std::int16_t>(std::clamp<long long>(std::llround(tau_ / (static_cast<double>(get(0x6076, 0)) * 1e-6)), -32768, 32767));
-  in.error_code = error_code_;
+  in.statusword = s.statusword;
+  in.mode_display = s.mode_display;
+  in.position = s.position_counts;
+  in.velocity = s.velocity_counts_s;
+  in.torque = s.torque_permille;
+  in.error_code = s.error_code;
   in.timestamp_us = local_time_us(now);
   for (std::size_t n = 0; n < tpdo_.size(); ++n) {
     CanFrame f;
@@ -395,7 +318,7 @@ void DriveNode::on_frame(const CanFrame& f, rt::Nanos now, CanPort& port) {
         if (nmt_ == NmtState::kOperational) connection_lost(port);
         reset_communication();
         if (cmd == NmtCommand::kResetNode) {
-          error_code_ = 0;
+          drive_.clear_error();
           error_register_ = 0;
         }
         nmt_ = NmtState::kPreOperational;
@@ -438,7 +361,7 @@ void DriveNode::on_frame(const CanFrame& f, rt::Nanos now, CanPort& port) {
 void DriveNode::tick(rt::Nanos now, CanPort& port) {
   if (flags_.silent) return;
   last_now_ = now;
-  advance_to(now);
+  drive_.advance_to(now, objects());
   if (!heartbeat_stopped_ && nmt_ != NmtState::kBootUp && heartbeat_.due(now)) {
     send(port, make_heartbeat(node_, nmt_));
   }

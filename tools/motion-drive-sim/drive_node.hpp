@@ -12,22 +12,12 @@
 #include "drivers/canopen/nmt.hpp"
 #include "drivers/canopen/pdo_mapping.hpp"
 #include "drivers/canopen/sdo_server.hpp"
-#include "drivers/cia402/device_state_machine.hpp"
+#include "drivers/cia402/drive_model.hpp"
 
 namespace motion::drivesim {
 
-/// The simulated motor + load, and the drive's own control loops.
-struct PlantParams {
-  double inertia_kgm2 = 0.01;        ///< motor + load, at the shaft
-  double viscous_nms = 0.002;        ///< N m s / rad
-  double coulomb_nm = 0.05;          ///< N m, smoothed by tanh(v / 0.01)
-  double position_kp = 360.0;        ///< CSP: N m / rad (ωn ≈ 190 rad/s with 0.01 kg m²)
-  double position_kd = 3.8;          ///< CSP: N m s / rad
-  double velocity_kp = 3.1;          ///< CSV: N m s / rad
-  double velocity_ki = 60.0;         ///< CSV: N m / rad
-  double torque_limit_permille = 3000.0;
-  double counts_per_rev = 131072.0;
-};
+/// The simulated motor + load and the drive's loops: the CiA 402 drive model both simulators share.
+using PlantParams = drivers::cia402::DrivePlantParams;
 
 /// Flags and timed faults of the command line (applied to every node of the process).
 struct FaultFlags {
@@ -80,38 +70,29 @@ class DriveNode final : public drivers::canopen::ObjectAccess {
   std::uint32_t check_mapping(std::uint16_t map_index, std::int64_t count) const;
   void rebuild_pdos();
   void on_sync(rt::Nanos now, drivers::canopen::CanPort& port);
-  void advance_to(rt::Nanos now);
+  drivers::cia402::DriveObjects objects() const;
   void raise_fault(std::uint16_t code, bool emcy, drivers::canopen::CanPort& port);
   void connection_lost(drivers::canopen::CanPort& port);
   void send(drivers::canopen::CanPort& port, const drivers::canopen::CanFrame& f);
   std::uint32_t local_time_us(rt::Nanos now) const;
-  double rad_per_count() const;
 
   std::uint8_t node_;
-  PlantParams plant_;
   FaultFlags flags_;
   std::mt19937 rng_;
   std::map<std::uint32_t, Entry> od_;
   drivers::canopen::SdoServer sdo_;
   drivers::canopen::NmtState nmt_ = drivers::canopen::NmtState::kBootUp;
-  drivers::cia402::DeviceStateMachine dsm_;
+  drivers::cia402::DriveModel drive_;
   drivers::canopen::HeartbeatProducer heartbeat_;
   drivers::canopen::HeartbeatConsumer master_;
   std::vector<drivers::canopen::PdoMap> rpdo_, tpdo_;
   std::vector<std::uint32_t> rpdo_cob_, tpdo_cob_;
   drivers::canopen::RawOutputs rx_{};       ///< latest RPDO contents, applied at SYNC
   bool rx_pending_ = false;
-  std::int8_t mode_display_ = 0;
-  // plant state (shaft side, SI)
-  double q_ = 0.0, v_ = 0.0, tau_ = 0.0, integ_ = 0.0;
-  double target_q_ = 0.0, prev_target_q_ = 0.0, target_v_ = 0.0, target_tau_ = 0.0;
-  double qs_v_ref_ = 0.0;
-  rt::Nanos plant_t_ = 0;
   rt::Nanos operational_since_ = -1;
   rt::Nanos booted_at_ = 0;
   std::uint32_t suppress_left_ = 0;
   std::uint32_t sync_count_ = 0;
-  std::uint32_t target_reached_delay_ = 0;
   bool heartbeat_stopped_ = false;
   bool timed_fault_done_ = false, timed_hb_done_ = false, timed_suppress_done_ = false, timed_bus_done_ = false;
   bool consumer_tripped_ = false;
@@ -121,14 +102,10 @@ class DriveNode final : public drivers::canopen::ObjectAccess {
   };
   std::deque<Delayed> delayed_;
   rt::Nanos last_now_ = 0;
-  std::uint16_t error_code_ = 0;
   int pending_fault_ = 0;        ///< 2000h: 1 with EMCY, 2 without
   int pending_bus_error_ = 0;    ///< 2006h: 1 error passive, 2 bus-off
   int pending_garbage_ = 0;      ///< 2007h: random frames to send
-  std::uint8_t prev_state_ = 0;
   std::uint64_t send_failures_ = 0;
-  rt::Nanos last_sync_ns_ = 0;
-  double sync_interval_s_ = 1e-3;
   std::uint8_t error_register_ = 0;
 };
 
