@@ -24,6 +24,11 @@ const char* event_name(EventCode code) noexcept {
     case EventCode::kEStop: return "e_stop";
     case EventCode::kCommandRejected: return "command_rejected";
     case EventCode::kMotionDone: return "motion_done";
+    case EventCode::kWorkingCounter: return "working_counter";
+    case EventCode::kFrameLost: return "frame_lost";
+    case EventCode::kSlaveStateChange: return "slave_state_change";
+    case EventCode::kLinkDown: return "link_down";
+    case EventCode::kDcPhaseError: return "dc_phase_error";
   }
   return "unknown";
 }

@@ -32,6 +32,11 @@ enum class EventCode : std::uint16_t {
   kEStop = 42,             ///< e-stop input or command
   kCommandRejected = 43,   ///< the cycle refused a command the group's state no longer allows
   kMotionDone = 50,        ///< a move reached its end
+  kWorkingCounter = 60,    ///< EtherCAT: a datagram's working counter was not the expected one; value = got, limit = expected
+  kFrameLost = 61,         ///< EtherCAT: the cycle's frame did not return; value = lost in a row, limit = the limit
+  kSlaveStateChange = 62,  ///< EtherCAT: a slave left OP (or refused a state); value = AL status, limit = AL status code
+  kLinkDown = 63,          ///< EtherCAT: the interface lost its carrier
+  kDcPhaseError = 64,      ///< EtherCAT: |t_k − SYNC0| above the limit; value = phase error (ns), limit = limit (ns)
 };
 
 /// Who raised an event: the loop itself, a bus (axis = index on the bus) or a group (axis =

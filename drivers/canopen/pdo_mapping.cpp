@@ -199,15 +199,21 @@ bool PdoMap::unpack(const CanFrame& frame, RawOutputs& v) const noexcept {
 
 void check_mapping_for_mode(const std::vector<PdoMap>& rpdos, const std::vector<PdoMap>& tpdos,
                             OperatingMode mode, const std::string& origin) {
-  const auto has = [](const std::vector<PdoMap>& maps, PdoField f) {
-    for (const auto& m : maps) {
-      if (m.contains(f)) return true;
-    }
-    return false;
-  };
   if (rpdos.size() > 4 || tpdos.size() > 4) {
     throw std::invalid_argument(origin + ": at most 4 RPDOs and 4 TPDOs per node");
   }
+  const auto mask = [](const std::vector<PdoMap>& maps) {
+    std::uint32_t m = 0;
+    for (const auto& map : maps) {
+      for (std::size_t i = 0; i < map.count(); ++i) m |= field_bit(map.slot(i).field);
+    }
+    return m;
+  };
+  check_fields_for_mode(mask(rpdos), mask(tpdos), mode, origin);
+}
+
+void check_fields_for_mode(std::uint32_t rx_fields, std::uint32_t tx_fields, OperatingMode mode,
+                           const std::string& origin) {
   std::vector<PdoField> need_rx = {PdoField::kControlword};
   std::vector<PdoField> need_tx = {PdoField::kStatusword, PdoField::kPositionActual};
   switch (mode) {
@@ -225,10 +231,10 @@ void check_mapping_for_mode(const std::vector<PdoMap>& rpdos, const std::vector<
   }
   std::string missing;
   for (const PdoField f : need_rx) {
-    if (!has(rpdos, f)) missing += std::string(missing.empty() ? "" : ", ") + pdo_object(f).name + " (RPDO)";
+    if ((rx_fields & field_bit(f)) == 0) missing += std::string(missing.empty() ? "" : ", ") + pdo_object(f).name + " (RPDO)";
   }
   for (const PdoField f : need_tx) {
-    if (!has(tpdos, f)) missing += std::string(missing.empty() ? "" : ", ") + pdo_object(f).name + " (TPDO)";
+    if ((tx_fields & field_bit(f)) == 0) missing += std::string(missing.empty() ? "" : ", ") + pdo_object(f).name + " (TPDO)";
   }
   if (!missing.empty()) {
     throw std::invalid_argument(origin + ": the mapping lacks " + missing + " needed in this mode");

@@ -117,4 +117,11 @@ std::int64_t get_integer(const std::uint8_t* p, int bytes, bool is_signed) noexc
 void check_mapping_for_mode(const std::vector<PdoMap>& rpdos, const std::vector<PdoMap>& tpdos,
                             OperatingMode mode, const std::string& origin);
 
+/// One bit per PdoField, for sets of mapped objects.
+constexpr std::uint32_t field_bit(PdoField f) noexcept { return 1u << static_cast<unsigned>(f); }
+/// The same rule on sets of mapped fields (field_bit masks), whatever carries them (CAN PDOs,
+/// EtherCAT PDOs of any length).
+void check_fields_for_mode(std::uint32_t rx_fields, std::uint32_t tx_fields, OperatingMode mode,
+                           const std::string& origin);
+
 }  // namespace motion::drivers::canopen
