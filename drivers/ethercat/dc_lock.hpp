@@ -11,12 +11,15 @@ namespace motion::drivers::ethercat {
 /// Gains of the master's lock to the reference clock, from a second-order loop: ωn = 2π·natural_hz,
 /// Kp = 2ζωn, Ki = ωn². A type-2 loop: a constant frequency offset (crystal drift) leaves no
 /// steady phase error.
+/// ωn is small against the cycle rate: the samples carry the send path's jitter (µs on a loaded
+/// machine without hardware stamps), and a second-order loop passes noise of bandwidth
+/// B = ωn(ζ + 1/(4ζ))/2, i.e. σ_out ≈ σ_in·√(2·B·T): 0.5 Hz at 1 kHz keeps 6 % of it.
 struct DcLockParams {
-  double natural_hz = 2.0;
+  double natural_hz = 0.5;
   double damping = 1.0;
   /// A sample further than this from zero is used clamped to it: one frame held up in a busy
   /// kernel must not throw the time base off.
-  rt::Nanos clamp_ns = 20 * rt::kNanosPerMicro;
+  rt::Nanos clamp_ns = 10 * rt::kNanosPerMicro;
 };
 
 /// Locks the master's time base to the reference clock's system time. Each cycle's frame reads

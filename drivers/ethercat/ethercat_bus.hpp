@@ -58,7 +58,7 @@ struct EthercatDiagnostics {
   bool lost_fault = false, wkc_fault = false, state_fault = false, link_down = false;
   rt::Nanos sync0_start_ns = 0;  ///< system time of the first SYNC0
   std::uint64_t op_cycle = 0;    ///< cycle at which every slave was in OP
-  double rate_ppm = 0.0;         ///< master time base against CLOCK_MONOTONIC
+  double rate_ppm = 0.0;         ///< the lock's frequency estimate: master time base against CLOCK_MONOTONIC
   double initial_rate_ppm = 0.0; ///< the reference clock's rate estimated during set-up
 };
 

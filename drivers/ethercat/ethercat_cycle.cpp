@@ -50,7 +50,7 @@ void EthercatBus::fail_startup(int axis, EventSink& events) noexcept {
 void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcept {
   ++diag_.frames_returned;
   returned_ = true;
-  bool wkc_ok = true;
+  bool wkc_ok = true, inputs_ok = false;
   const DatagramView* image = nullptr;
   // First the AL states of this frame: the LRW's expected working counter depends on them.
   for (std::size_t j = 0; j < sent_count_; ++j) {
@@ -115,7 +115,7 @@ void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcep
   if (image != nullptr) {
     const std::uint16_t expect = expected_image_wkc();
     if (image->wkc() != expect || expect == 0) {
-      wkc_ok = false;
+      wkc_ok = image->wkc() == expect;  // nobody in a state that exchanges process data: not an error
       if (image->wkc() != expect) {
         ++diag_.wkc_errors_in_row;
         if (diag_.wkc_errors_in_row >= params_.wkc_error_limit && !diag_.wkc_fault) {
@@ -140,7 +140,7 @@ void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcep
         if (!a.tx.contains(PdoField::kErrorCode)) a.in.error_code = err;
         a.has_data = true;
       }
-      if (!inputs_valid) wkc_ok = false;
+      inputs_ok = inputs_valid;
     }
   } else {
     wkc_ok = false;
@@ -150,7 +150,7 @@ void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcep
   } else {
     diag_.wkc_errors_in_row = 0;
   }
-  fresh_ = wkc_ok;
+  fresh_ = wkc_ok && inputs_ok;
 }
 
 void EthercatBus::advance_startup(rt::Nanos t_k, EventSink& events) noexcept {
@@ -272,7 +272,7 @@ BusStatus EthercatBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& ev
       }
     }
   }
-  if (time_base_ != nullptr) diag_.rate_ppm = time_base_->rate() * 1e6;
+  if (time_base_ != nullptr) diag_.rate_ppm = lock_.integrator_rate() * 1e6;
 
   bool fault = diag_.lost_fault || diag_.wkc_fault || diag_.state_fault || diag_.link_down || phase_ == StartupPhase::kFailed;
   image.axis_count = axis_count_;

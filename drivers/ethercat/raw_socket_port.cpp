@@ -1,7 +1,9 @@
 #include "drivers/ethercat/raw_socket_port.hpp"
 
 #include <arpa/inet.h>
+#include <linux/ethtool.h>
 #include <linux/if_packet.h>
+#include <linux/sockios.h>
 #include <net/ethernet.h>
 #include <net/if.h>
 #include <poll.h>
@@ -98,8 +100,14 @@ bool RawSocketPort::wait_readable(rt::Nanos timeout_ns) noexcept {
 }
 
 bool RawSocketPort::link_up() noexcept {
+  // The carrier itself (ETHTOOL_GLINK): IFF_RUNNING from SIOCGIFFLAGS can lag or stay set when
+  // the peer goes down.
+  ethtool_value ev{};
+  ev.cmd = ETHTOOL_GLINK;
   ifreq ifr{};
   std::strncpy(ifr.ifr_name, interface_.c_str(), IFNAMSIZ - 1);
+  ifr.ifr_data = reinterpret_cast<char*>(&ev);
+  if (::ioctl(fd_, SIOCETHTOOL, &ifr) == 0) return ev.data != 0;
   if (::ioctl(fd_, SIOCGIFFLAGS, &ifr) < 0) return false;
   return (ifr.ifr_flags & IFF_UP) != 0 && (ifr.ifr_flags & IFF_RUNNING) != 0;
 }

@@ -64,13 +64,13 @@ LockRun run_lock(double drift, bool steer, rt::Nanos period, int cycles) {
 TEST(EthercatDc, MasterLockRemovesAConstantDriftAndLosesWithoutSteering) {
   const rt::Nanos T = rt::kNanosPerMilli;
   for (const double drift : {100e-6, -100e-6, 37e-6}) {
-    // 4 s at ωn = 2π·2 Hz, ζ = 1: e(t) ~ (d/ωn)·ωn t·e^(−ωn t) → below 1 ns long before the end.
-    const LockRun locked = run_lock(drift, true, T, 4000);
+    // ζ = 1: e(t) = (d/ωn)·ωn t·e^(−ωn t); at ωn = 2π·0.5 Hz after 8 s, ωn t = 25: far below 1 ns.
+    const LockRun locked = run_lock(drift, true, T, 8000);
     EXPECT_LT(std::abs(locked.final_error_ns), 1.0) << drift;
     EXPECT_LT(locked.max_late_error_ns, 10.0) << drift;
     // The same clock, measured but not steered: the error grows as drift · t.
-    const LockRun free = run_lock(drift, false, T, 4000);
-    EXPECT_NEAR(free.final_error_ns, drift * 4e9, 2.0) << drift;
+    const LockRun free = run_lock(drift, false, T, 8000);
+    EXPECT_NEAR(free.final_error_ns, drift * 8e9, 2.0) << drift;
   }
 }
 
@@ -85,7 +85,7 @@ TEST(EthercatDc, DriftingSlavesConvergeToTheReferenceAndTheMasterToo) {
   }
   EXPECT_NEAR(r.bus->diagnostics().initial_rate_ppm, 100.0, 1.0) << "the reference clock's rate, from the static compensation";
   ASSERT_GE(r.run_to_op(), 0);
-  for (int k = 0; k < 2000; ++k) r.cycle();
+  for (int k = 0; k < 4000; ++k) r.cycle();
   // Every slave's system time agrees with the reference at one instant, to the drift loop's residue.
   const rt::Nanos now = r.clock.now();
   const std::uint64_t ref = r.segment.slave(0).clock().system(now);
