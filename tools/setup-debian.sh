@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen openssl
   liborocos-kdl-dev liburdfdom-dev libsystemd-dev systemd
-  rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox
+  rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox tshark
   clang-14 libclang-rt-14-dev
 )
 

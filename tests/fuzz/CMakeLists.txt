@@ -11,6 +11,7 @@ endfunction()
 motion_fuzz_target(config_loader LIBS motion_config)
 motion_fuzz_target(cia402 LIBS motion_drivers)
 motion_fuzz_target(canopen LIBS motion_drivers)
+motion_fuzz_target(ethercat LIBS motion_ecat_sim_segment)
 # Command validation alone, without the Fast DDS library around it.
 motion_fuzz_target(dds_command LIBS motion_rt
   SOURCES ${PROJECT_SOURCE_DIR}/dds/command_validation.cpp ${PROJECT_SOURCE_DIR}/dds/names.cpp)

@@ -1,3 +1,8 @@
+# The EtherCAT master's cycle alone, for tools/bench/ecat_jitter_vs_cyclictest.sh.
+add_executable(motion-ecat-cycle ecat_cycle.cpp)
+target_link_libraries(motion-ecat-cycle PRIVATE motion_drivers CLI11::CLI11 Threads::Threads motion_warnings)
+set_source_files_properties(ecat_cycle.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
 if(NOT MOTION_BUILD_BENCHMARKS)
   return()
 endif()
