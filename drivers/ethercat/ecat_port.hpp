@@ -25,6 +25,9 @@ class EcatPort {
   /// Whether the link is up (carrier). RT-safe; may cost a system call, so the cycle asks only
   /// when frames go missing.
   virtual bool link_up() noexcept { return true; }
+  /// When the last frame sent went onto the link, on CLOCK_MONOTONIC, if the transport can tell
+  /// (a kernel transmit stamp); false otherwise, and the caller keeps its own stamp. RT-safe.
+  virtual bool last_send_ns(rt::Nanos& /*mono_ns*/) noexcept { return false; }
 };
 
 }  // namespace motion::drivers::ethercat

@@ -371,6 +371,12 @@ BusStatus EthercatBus::transmit(rt::Nanos t_k, const ProcessImage& image, EventS
   tx_mono_ = mono_->now();
   tx_master_ = time_base_ != nullptr ? time_base_->to_master(tx_mono_) : tx_mono_;
   const bool sent = port_->send(tx_.bytes(), len);
+  // The kernel's stamp of the frame going out, when the port has one: what the DC lock pairs with
+  // the reference clock's reading. Without it, our own stamp just before the send.
+  if (rt::Nanos stamped = 0; sent && port_->last_send_ns(stamped)) {
+    tx_mono_ = stamped;
+    tx_master_ = time_base_ != nullptr ? time_base_->to_master(tx_mono_) : tx_mono_;
+  }
   ++diag_.frames_sent;
   // A frame that could not be handed over counts as lost when the next cycle looks for it.
   in_flight_ = true;

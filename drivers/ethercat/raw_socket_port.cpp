@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <linux/ethtool.h>
 #include <linux/if_packet.h>
+#include <linux/net_tstamp.h>
 #include <linux/sockios.h>
 #include <net/ethernet.h>
 #include <net/if.h>
@@ -55,6 +56,9 @@ RawSocketPort::RawSocketPort(const std::string& interface) : interface_(interfac
 #ifdef PACKET_IGNORE_OUTGOING
   ::setsockopt(fd_, SOL_PACKET, PACKET_IGNORE_OUTGOING, &one, sizeof one);
 #endif
+  // Transmit stamps without the frame looped back (OPT_TSONLY), read from the error queue.
+  const int ts = SOF_TIMESTAMPING_TX_SOFTWARE | SOF_TIMESTAMPING_SOFTWARE | SOF_TIMESTAMPING_OPT_TSONLY;
+  tx_stamps_ = ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPING, &ts, sizeof ts) == 0;
   const int buf = 1 << 20;
   ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buf, sizeof buf);
   ::setsockopt(fd_, SOL_SOCKET, SO_SNDBUF, &buf, sizeof buf);
@@ -64,14 +68,46 @@ RawSocketPort::~RawSocketPort() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+namespace {
+// CLOCK_REALTIME kernel stamps onto the cycle's CLOCK_MONOTONIC.
+rt::Nanos to_mono(const timespec& ts) noexcept {
+  return ts.tv_sec * rt::kNanosPerSecond + ts.tv_nsec - rt::realtime_now() + rt::monotonic_now();
+}
+}  // namespace
+
 bool RawSocketPort::send(const std::uint8_t* frame, std::size_t len) noexcept {
   const ssize_t n = ::send(fd_, frame, len, MSG_DONTWAIT);
+  last_tx_ns_ = 0;
+  if (tx_stamps_) {
+    // The stamp is queued while send() runs (the driver stamps as it hands the frame on); reading
+    // the queue empty also keeps stamps of frames nobody asked about from piling up.
+    for (int k = 0; k < 4; ++k) {
+      alignas(cmsghdr) char control[256];
+      msghdr msg{};
+      msg.msg_control = control;
+      msg.msg_controllen = sizeof control;
+      if (::recvmsg(fd_, &msg, MSG_ERRQUEUE | MSG_DONTWAIT) < 0) break;
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPING) {
+          timespec t[3];
+          std::memcpy(t, CMSG_DATA(c), sizeof t);
+          if (t[0].tv_sec != 0 || t[0].tv_nsec != 0) last_tx_ns_ = to_mono(t[0]);
+        }
+      }
+    }
+  }
   return n == static_cast<ssize_t>(len);
+}
+
+bool RawSocketPort::last_send_ns(rt::Nanos& mono_ns) noexcept {
+  if (last_tx_ns_ == 0) return false;
+  mono_ns = last_tx_ns_;
+  return true;
 }
 
 bool RawSocketPort::receive(std::uint8_t* buf, std::size_t cap, std::size_t& len, rt::Nanos& rx_ns) noexcept {
   iovec iov{buf, cap};
-  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+  alignas(cmsghdr) char control[256];
   msghdr msg{};
   msg.msg_iov = &iov;
   msg.msg_iovlen = 1;
@@ -85,8 +121,7 @@ bool RawSocketPort::receive(std::uint8_t* buf, std::size_t cap, std::size_t& len
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
       timespec ts{};
       std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
-      // The kernel stamps on CLOCK_REALTIME; the cycle's time base is CLOCK_MONOTONIC.
-      rx_ns = ts.tv_sec * rt::kNanosPerSecond + ts.tv_nsec - rt::realtime_now() + rt::monotonic_now();
+      rx_ns = to_mono(ts);
     }
   }
   if (rx_ns == 0) rx_ns = rt::monotonic_now();

@@ -19,6 +19,8 @@ std::uint16_t Transport::exchange(Command cmd, std::uint32_t address, std::uint8
       ++lost_;
       continue;
     }
+    rt::Nanos stamped = 0;
+    if (port_.last_send_ns(stamped)) last_tx_ns_ = stamped;
     const rt::Nanos deadline = last_tx_ns_ + timeout_ns_;
     for (;;) {
       std::size_t got = 0;

@@ -129,16 +129,17 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   EXPECT_LT(worst, lag + 0.01);
 }
 
+// The exchange tests allow 10 lost frames in a row (10 ms at 1 kHz, 2.5 ms at 4 kHz) before the
+// bus faults: a shared machine without PREEMPT_RT can stall the simulator that long. The fault tests
+// below check the row's bound itself with the default limit of 3.
 TEST_F(EcatNetns, ScanEsmSdoAndPdoAt1kHz) {
   start_sim(2);
-  params.lost_frame_limit = 3;
+  params.lost_frame_limit = 10;
   pdo_exchange(*this, rt::kNanosPerMilli, 3000);
 }
 
 TEST_F(EcatNetns, PdoAt4kHz) {
   start_sim(2);
-  // 4 kHz leaves a frame 250 µs to come back; a loaded machine without PREEMPT_RT can hold the
-  // simulator off for longer, so the limit covers 2.5 ms of lost frames (10 cycles).
   params.lost_frame_limit = 10;
   params.dc_lock_cycles = 200;
   pdo_exchange(*this, 250 * rt::kNanosPerMicro, 8000);
