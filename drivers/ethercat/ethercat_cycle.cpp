@@ -243,6 +243,11 @@ BusStatus EthercatBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& ev
     in_flight_ = false;
     ++diag_.frames_lost;
     ++diag_.lost_in_row;
+    // What start-up asked for in that frame never arrived: ask again.
+    for (std::size_t j = 0; j < sent_count_; ++j) {
+      if (sent_[j].slot == Slot::kSyncActivate && phase_ == StartupPhase::kSync0Requested) phase_ = StartupPhase::kPreOp;
+      if (sent_[j].slot == Slot::kAlControl) al_request_pending_ = true;
+    }
     diag_.max_lost_in_row = std::max(diag_.max_lost_in_row, diag_.lost_in_row);
     degraded = true;
     if (!diag_.link_down && !port_->link_up()) {

@@ -19,6 +19,9 @@ bool covers(std::uint64_t a, std::uint64_t alen, std::uint64_t addr) { return ad
 // Whatever the master configured, no access leaves the ESC's 64 KiB.
 bool in_memory(std::uint64_t start, std::uint64_t len) { return start + len <= 0x10000; }
 constexpr std::uint8_t kErrorRegisterGeneric = 0x01;
+constexpr std::uint32_t kMinSync0CycleNs = 10'000;
+constexpr int kMaxSync0CatchUp = 1000;
+constexpr std::size_t kMailboxQueue = 8;
 }  // namespace
 
 SimSlave::SimSlave(const SlaveIdentity& id, const drivers::cia402::DrivePlantParams& plant, double drift_ppm, rt::Nanos now)
@@ -135,7 +138,9 @@ bool SimSlave::write(std::uint16_t addr, const std::uint8_t* in, std::uint16_t l
   if (hit(reg::kDcSystemTimeDelay)) clock_.set_delay(get_u32(&mem_[reg::kDcSystemTimeDelay]));
   if (hit(reg::kDcActivation)) {
     const std::uint8_t act = mem_[reg::kDcActivation];
-    sync0_running_ = (act & 0x03) == 0x03 && get_u32(&mem_[reg::kDcSync0CycleTime]) > 0;
+    // Like an ESC's SYNC unit, no cycle shorter than kMinSync0Cycle (the AL state machine then
+    // refuses SAFE-OP for a DC-synchronous drive).
+    sync0_running_ = (act & 0x03) == 0x03 && get_u32(&mem_[reg::kDcSync0CycleTime]) >= kMinSync0CycleNs;
     if (sync0_running_) next_sync0_ = get_u64(&mem_[reg::kDcStartTime]);
   }
   return true;
@@ -276,7 +281,8 @@ void SimSlave::request_state(std::uint16_t control) {
 void SimSlave::mailbox_send(std::vector<std::uint8_t> msg) {
   mbx_counter_ = static_cast<std::uint8_t>(mbx_counter_ % 7 + 1);
   if (msg.size() >= 6) msg[5] = static_cast<std::uint8_t>((msg[5] & 0x0F) | (mbx_counter_ << 4));
-  mbx_queue_.push_back(std::move(msg));
+  // The firmware keeps a few messages behind SM1; a master that never reads loses the newest.
+  if (mbx_queue_.size() < kMailboxQueue) mbx_queue_.push_back(std::move(msg));
   refill_mailbox_in();
 }
 
@@ -312,11 +318,17 @@ void SimSlave::after_frame(rt::Nanos now) {
 
 void SimSlave::run_sync0_until(rt::Nanos now, std::vector<rt::Nanos>* log) {
   const std::uint32_t cycle = get_u32(&mem_[reg::kDcSync0CycleTime]);
-  if (!sync0_running_ || cycle == 0) return;
+  if (!sync0_running_ || cycle < kMinSync0CycleNs) return;
   std::uint8_t fresh_inputs[256];
-  for (int guard = 0; guard < 100000; ++guard) {
+  for (int n = 0;; ++n) {
     const rt::Nanos at = clock_.mono_at_system(next_sync0_);
     if (at > now) break;
+    if (n == kMaxSync0CatchUp) {
+      // Asleep for longer than the drive model should replay: the missed pulses are skipped.
+      const std::uint64_t sys = clock_.system(now);
+      next_sync0_ += (sys - next_sync0_) / cycle * cycle + cycle;
+      break;
+    }
     const bool op = state_ == AlState::kOp && outputs_written_;
     app_.on_sync0(at, op ? outputs_.data() : nullptr, fresh_inputs);
     std::memcpy(inputs_.data(), fresh_inputs, std::min<std::size_t>(app_.tx_length(), inputs_.size()));

@@ -80,6 +80,22 @@ TEST(EthercatBus, CspFollowsTheTargetThroughTheProcessImage) {
   EXPECT_EQ(r.events.size(), 0u);
 }
 
+TEST(EthercatBus, StartUpRepeatsWhatALostFrameCarried) {
+  // Frame 1 carries the SYNC0 start and is lost; its repeat (frame 2) confirms it, and frame 3, with
+  // the SAFE-OP request, is lost too. Without the repeats start-up would wait for ever.
+  ecatsim::SegmentParams sp;
+  Rig r(2, OperatingMode::kCyclicSyncPosition, sp);
+  r.start();
+  r.segment.faults().drop_from = 1;
+  r.segment.faults().drop_count = 1;
+  r.cycle();
+  r.cycle();
+  EXPECT_EQ(r.bus->phase(), StartupPhase::kSync0Requested) << "SYNC0 asked for again after the loss";
+  r.segment.faults().drop_from = r.segment.cyclic_frames() + 1;  // frame 3: the SAFE-OP request
+  ASSERT_GE(r.run_to_op(), 0) << startup_phase_name(r.bus->phase());
+  EXPECT_GE(r.bus->diagnostics().frames_lost, 2u);
+}
+
 TEST(EthercatBus, LostFramesFaultAfterTheLimitInARow) {
   ecatsim::SegmentParams sp;
   Rig r(2, OperatingMode::kCyclicSyncPosition, sp);
