@@ -118,14 +118,25 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   EXPECT_EQ(m.events.size(), 0u) << m.events.describe();
   // CSP: the drive reports q at the SYNC0 two cycles after the target was sent (one to reach it,
   // one to sample); A·ω·3T bounds the lag, the drive's own loop adds little at 1 Hz.
+  // Only windows where every frame came back and no cycle was skipped: a lost frame's target never
+  // reaches the drive, and that is the fault rows' business, not the tracking's.
   double worst = 0.0;
+  std::size_t used = 0, skipped = 0;
   const double lag = 0.3 * 2.0 * M_PI * 1.0 * 3.0 * rt::to_seconds(period);
-  for (std::size_t k = static_cast<std::size_t>(on) + 200; k + 3 < m.cycles_run(); ++k) {
-    const CycleRecord& r = m.records()[k + 2];
-    if (!r.fresh) continue;
-    for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(r.q[i] - m.records()[k].ref[i]));
+  const auto& rec = m.records();
+  for (std::size_t k = static_cast<std::size_t>(on) + 200; k + 4 < m.cycles_run(); ++k) {
+    bool clean = true;
+    for (std::size_t j = k - 2; j <= k + 3; ++j) clean = clean && rec[j].fresh && rec[j + 1].t_k - rec[j].t_k == period;
+    if (!clean) {
+      ++skipped;
+      continue;
+    }
+    ++used;
+    for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(rec[k + 2].q[i] - rec[k].ref[i]));
   }
-  std::printf("[ diag ] CSP worst |q(k+2) - ref(k)| %.5f rad (lag bound %.5f + drive loop)\n", worst, lag);
+  std::printf("[ diag ] CSP worst |q(k+2) - ref(k)| %.5f rad (lag bound %.5f + drive loop) over %zu cycles; %zu near a lost frame or a skipped cycle left out\n",
+              worst, lag, used, skipped);
+  EXPECT_GT(used, m.cycles_run() / 2);
   EXPECT_LT(worst, lag + 0.01);
 }
 
