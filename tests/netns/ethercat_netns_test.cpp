@@ -115,7 +115,19 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   const long on = m.first([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, op);
   EXPECT_LE(on - op, 10) << "shutdown, switch on, enable operation: three exchanges";
-  EXPECT_EQ(m.events.size(), 0u) << m.events.describe();
+  if (s.wake_max >= t.params.watchdog_ns) {
+    // The loop itself was held off longer than the slaves' process-data watchdog: they rightly
+    // leave OP (AL code 0x001B), and nothing else may have happened.
+    std::printf("[ load ] the RT loop woke %.1f ms late, beyond the %lld ms watchdog\n", static_cast<double>(s.wake_max) / 1e6,
+                static_cast<long long>(t.params.watchdog_ns / rt::kNanosPerMilli));
+    for (std::size_t i = 0; i < m.events.size(); ++i) {
+      EXPECT_TRUE(m.events.at(i).code == rt::EventCode::kSlaveStateChange &&
+                  static_cast<std::uint16_t>(m.events.at(i).limit) == drivers::ethercat::al_code::kSyncManagerWatchdog)
+          << m.events.describe();
+    }
+  } else {
+    EXPECT_EQ(m.events.size(), 0u) << m.events.describe();
+  }
   // CSP: the drive reports q at the SYNC0 two cycles after the target was sent (one to reach it,
   // one to sample); A·ω·3T bounds the lag, the drive's own loop adds little at 1 Hz.
   // Only windows where every frame came back on time and no cycle was skipped: a lost frame's target never
