@@ -55,15 +55,20 @@ class FlexibleController {
   virtual LawStatus update(const FlexibleReference& ref, const FlexibleState& state, Vec2& tau_nm) noexcept = 0;
 
   const Vec2& torque_limit() const noexcept { return limit_; }
+  /// What the last update asked for before the clip (N m; zero after a non-finite result):
+  /// the torque the law relies on, which the applied torque hides once it saturates.
+  const Vec2& demanded() const noexcept { return demanded_; }
 
  protected:
   explicit FlexibleController(const Vec2& torque_limit_nm) noexcept : limit_(torque_limit_nm) {}
   /// Finite check and clip: the common tail of every update. RT-safe.
-  LawStatus finish(Vec2& tau) const noexcept {
+  LawStatus finish(Vec2& tau) noexcept {
     if (!tau.allFinite()) {
       tau.setZero();
+      demanded_.setZero();
       return LawStatus::kNonFinite;
     }
+    demanded_ = tau;
     bool clipped = false;
     for (int i = 0; i < 2; ++i) {
       if (tau[i] > limit_[i]) {
@@ -79,6 +84,7 @@ class FlexibleController {
 
  private:
   Vec2 limit_;
+  Vec2 demanded_ = Vec2::Zero();
 };
 
 }  // namespace motion::control

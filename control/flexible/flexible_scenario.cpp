@@ -97,7 +97,10 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
 
   SensorModel sensors(cfg.sensors);
   FlexibleObserver observer(arm, result.sensors, cfg.control_period_s, cfg.observer_bandwidth_rad_s);
-  observer.reset(plant.link_position(), plant.link_velocity(), plant.motor_position(), plant.motor_velocity());
+  const Vec2 dq = Vec2::Constant(cfg.observer_start_error_rad);
+  const Vec2 dv = Vec2::Constant(cfg.observer_start_error_rad_s);
+  observer.reset(plant.link_position() + dq, plant.link_velocity() + dv, plant.motor_position() + dq,
+                 plant.motor_velocity() + dv);
 
   const long cycles = std::lround(cfg.duration_s / cfg.control_period_s);
   FlexibleReference ref;
@@ -122,7 +125,7 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
     sum_sq += err.cwiseAbs2();
     ++samples;
     if (k == cycles) {
-      if (cfg.record) result.trace.push_back({t, ref.q, plant.link_position(), last_tau});
+      if (cfg.record) result.trace.push_back({t, ref.q, plant.link_position(), last_tau, {}});
       break;
     }
 
@@ -146,7 +149,18 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
     if (status == LawStatus::kSaturated) ++saturated;
     if (status == LawStatus::kNonFinite) result.diverged = true;
     result.max_torque_nm = std::max(result.max_torque_nm, tau.cwiseAbs().maxCoeff());
-    if (cfg.record) result.trace.push_back({t, ref.q, plant.link_position(), tau});
+    result.max_demanded_torque_nm = std::max(result.max_demanded_torque_nm, law->demanded().cwiseAbs().maxCoeff());
+    if (cfg.record) {
+      EstimateError error;
+      if (cfg.measured) {
+        error.theta = x.theta - plant.motor_position();
+        error.theta_d = x.theta_d - plant.motor_velocity();
+        error.q = x.q - plant.link_position();
+        error.qd = x.qd - plant.link_velocity();
+        error.tau_el = x.tau_el - plant.elastic_torque();
+      }
+      result.trace.push_back({t, ref.q, plant.link_position(), tau, error});
+    }
     tau_j << tau[0], tau[1];
     plant.step(cfg.control_period_s, tau_j);
     last_tau = tau;

@@ -32,10 +32,23 @@ struct ScenarioConfig {
   bool measured = false;                 ///< sensors + observer instead of the true state
   SensorSpec sensors{};
   double observer_bandwidth_rad_s = 500.0;
+  /// Measured mode: the observer starts this far off the true state (added to θ̂, q̂ and to
+  /// their rates), to show that it converges; zero = it starts on the arm at rest.
+  double observer_start_error_rad = 0.0;
+  double observer_start_error_rad_s = 0.0;
   bool record = false;                   ///< keep the trace for plots
   /// The rigid baseline reads the link (default: the output a rigid design controls) or the
   /// drive encoder (then it is a collocated PD with feedforward, see the report).
   bool rigid_ctc_on_motor = false;
+};
+
+/// The observer's error (estimate − truth) in one cycle, after its correction; zero in ideal mode.
+struct EstimateError {
+  Vec2 theta = Vec2::Zero();     ///< rad
+  Vec2 theta_d = Vec2::Zero();   ///< rad/s
+  Vec2 q = Vec2::Zero();         ///< rad
+  Vec2 qd = Vec2::Zero();        ///< rad/s
+  Vec2 tau_el = Vec2::Zero();    ///< N m
 };
 
 struct TraceSample {
@@ -43,14 +56,16 @@ struct TraceSample {
   Vec2 q_ref;
   Vec2 q;
   Vec2 tau;
+  EstimateError estimate_error;
 };
 
 struct ScenarioResult {
   LawKind law = LawKind::kSgc;
   double stiffness = 0.0;
   Vec2 mse = Vec2::Zero();        ///< mean squared link error over every control cycle of 0–T (rad²)
-  double max_torque_nm = 0.0;     ///< max |τ| applied (after the limit)
-  double saturated_fraction = 0.0;
+  double max_torque_nm = 0.0;     ///< max |τ| applied (after the limit, so never above it)
+  double max_demanded_torque_nm = 0.0;  ///< max |τ| the law asked for (before the limit)
+  double saturated_fraction = 0.0;      ///< fraction of control cycles the limit clipped
   bool diverged = false;
   std::uint32_t needs = 0;        ///< FlexibleQuantity bits the law read
   std::uint32_t sensors = 0;      ///< SensorSet bits it was given (measured mode)

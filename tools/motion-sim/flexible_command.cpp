@@ -84,6 +84,7 @@ int run(const FlexibleOptions& opt) {
          << " Hz, zero-order hold\n"
          << "# motor torque saturated at +/-" << base.torque_limit_nm << " N m on both joints; diverged = |q - q_d| > "
          << base.divergence_bound_rad << " rad or non-finite\n"
+         << "# max_demand_nm: the largest |tau| a law asked for, before the limit; saturated: fraction of cycles clipped\n"
          << "# mse: mean squared link error (rad^2) over every control cycle of 0-" << base.duration_s << " s\n"
          << "# rigid_ctc feeds back the " << (base.rigid_ctc_on_motor ? "motor encoder" : "link") << "\n";
   if (opt.measured) {
@@ -99,10 +100,10 @@ int run(const FlexibleOptions& opt) {
 
   const bool md = opt.format == "md";
   if (md) {
-    std::cout << "\n| law | stiffness | mse_j1 | mse_j2 | max_torque_nm | diverged |" << (opt.measured ? " sensors |" : "")
-              << "\n|---|---|---|---|---|---|" << (opt.measured ? "---|" : "") << '\n';
+    std::cout << "\n| law | stiffness | mse_j1 | mse_j2 | max_demand_nm | saturated | diverged |" << (opt.measured ? " sensors |" : "")
+              << "\n|---|---|---|---|---|---|---|" << (opt.measured ? "---|" : "") << '\n';
   } else {
-    std::cout << "law\tstiffness\tmse_j1\tmse_j2\tmax_torque_nm\tdiverged" << (opt.measured ? "\tsensors" : "") << '\n';
+    std::cout << "law\tstiffness\tmse_j1\tmse_j2\tmax_demand_nm\tsaturated\tdiverged" << (opt.measured ? "\tsensors" : "") << '\n';
   }
   for (double k : opt.stiffness) {
     if (!(k > 0.0)) throw CLI::ValidationError("--stiffness", "every stiffness must be > 0");
@@ -111,8 +112,8 @@ int run(const FlexibleOptions& opt) {
       cfg.stiffness_nm_per_rad = k;
       const ScenarioResult r = motion::control::run_scenario(law, cfg);
       std::vector<std::string> cells{motion::control::law_name(law), std::to_string(static_cast<long>(k)),
-                                     fmt(r.mse[0]), fmt(r.mse[1]), fmt(r.max_torque_nm),
-                                     r.diverged ? "true" : "false"};
+                                     fmt(r.mse[0]), fmt(r.mse[1]), fmt(r.max_demanded_torque_nm),
+                                     fmt(r.saturated_fraction), r.diverged ? "true" : "false"};
       if (opt.measured) cells.push_back(motion::control::describe_sensors(r.sensors));
       const char* sep = md ? " | " : "\t";
       if (md) std::cout << "| ";

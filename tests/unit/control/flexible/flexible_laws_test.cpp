@@ -47,15 +47,24 @@ TEST(FlexibleLaws, EveryLawTracksTheStiffArm) {
     // RMS error below ~3 % of the motion's own spread, on both joints.
     EXPECT_LT(r.mse[0], 1e-3 * var[0]);
     EXPECT_LT(r.mse[1], 1e-3 * var[1]);
-    EXPECT_LE(r.max_torque_nm, cfg.torque_limit_nm);
+    // What the law asks for, not what the clip lets through: on the stiff arm no law relies on
+    // torque beyond the motors' limit, so the clip never acts.
+    EXPECT_LE(r.max_demanded_torque_nm, cfg.torque_limit_nm);
+    EXPECT_EQ(r.saturated_fraction, 0.0);
   }
 }
 
 TEST(FlexibleLaws, RigidComputedTorqueLosesStabilityOnTheSoftArm) {
   // Closing a rigid design on the link through a spring leaves the elastic mode undamped
   // (the s³ coefficient of its linearised loop is zero); at K = 200 it must blow up.
-  EXPECT_TRUE(run(LawKind::kRigidCtc, 200.0).diverged);
+  const ScenarioResult soft = run(LawKind::kRigidCtc, 200.0);
+  EXPECT_TRUE(soft.diverged);
   EXPECT_TRUE(run(LawKind::kRigidCtc, 1000.0).diverged);
+  // On its way it asks for more than the motors give, and the clip acts: the demanded torque
+  // and the saturated fraction see what the applied torque (never above the limit) hides.
+  EXPECT_GT(soft.max_demanded_torque_nm, ScenarioConfig{}.torque_limit_nm);
+  EXPECT_GT(soft.saturated_fraction, 0.0);
+  EXPECT_LE(soft.max_torque_nm, ScenarioConfig{}.torque_limit_nm);
   // The elastic laws do not, at the same stiffness and torque limit.
   for (LawKind law : kFiveLaws) EXPECT_FALSE(run(law, 200.0).diverged) << law_name(law);
 }

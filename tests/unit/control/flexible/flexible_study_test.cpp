@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "tests/unit/control/flexible/flexible_runs.hpp"
 
@@ -52,7 +53,14 @@ TEST_F(FlexibleStudy, FullStateLawsBeatMotorSideOnlyLaws) {
 }
 
 TEST_F(FlexibleStudy, NoLawReliesOnTorqueBeyondTheLimit) {
-  for (const auto& [key, r] : results_) EXPECT_LE(r.max_torque_nm, 200.0) << law_name(key.first);
+  // The law's demand before the clip (the applied torque is clipped, so it could not show it),
+  // and how often the clip acted.
+  const double limit = ScenarioConfig{}.torque_limit_nm;
+  for (const auto& [key, r] : results_) {
+    SCOPED_TRACE(std::string(law_name(key.first)) + " K = " + std::to_string(key.second));
+    EXPECT_LE(r.max_demanded_torque_nm, limit);
+    EXPECT_EQ(r.saturated_fraction, 0.0);
+  }
 }
 
 }  // namespace
