@@ -64,18 +64,48 @@ class NotifyHarness {
     fs::remove_all(dir_);
   }
 
-  void start() {
+  /// Starts motiond on the harness's config (or with `args` instead), with NOTIFY_SOCKET naming
+  /// the harness's socket, or without it (`advertise` false) as outside systemd.
+  void start(std::vector<std::string> args = {}, bool advertise = true) {
+    if (args.empty()) args = {"--config", config_};
+    args.insert(args.begin(), MOTIOND_PATH);
     start_ = Clock::now();
     pid_ = fork();
     if (pid_ == 0) {
-      setenv("NOTIFY_SOCKET", socket_path_.c_str(), 1);
+      if (advertise) setenv("NOTIFY_SOCKET", socket_path_.c_str(), 1);
+      else unsetenv("NOTIFY_SOCKET");
       setenv("WATCHDOG_USEC", "200000", 1);  // pings due every 100 ms
       unsetenv("WATCHDOG_PID");
       const std::string log = (dir_ / "motiond.log").string();
       if (freopen(log.c_str(), "w", stdout) == nullptr || freopen(log.c_str(), "a", stderr) == nullptr) _exit(126);
-      execl(MOTIOND_PATH, MOTIOND_PATH, "--config", config_.c_str(), static_cast<char*>(nullptr));
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(MOTIOND_PATH, argv.data());
       _exit(127);
     }
+  }
+  /// Waits for the child to exit on its own (SIGKILL after `seconds`), collecting meanwhile.
+  int wait_exit(double seconds) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (Clock::now() > end) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, &status, 0);
+        break;
+      }
+      collect(0.02);
+    }
+    pid_ = -1;
+    collect(0.1);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  /// Writes `text` as a config file in the harness's directory; returns its path.
+  std::string write_config(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
   }
 
   /// Collects datagrams for `seconds`, or until `stop_when` returns true.
@@ -209,10 +239,36 @@ TEST(SdNotify, SighupReloadsSafeSettingsBetweenReloadingAndReady) {
   EXPECT_EQ(count(m, "STOPPING=1"), 1u);
 }
 
+// Where systemd must hear nothing, the socket it listens on is read, not just the exit code: a
+// run outside systemd, a validation run and a start that fails. The same harness's service run
+// above receives its READY=1, so a message sent here would be seen.
 TEST(SdNotify, WithoutNotifySocketNothingIsSentAndTheRunIsClean) {
-  // The same binary outside systemd: no socket, no failure.
-  const int rc = std::system((std::string(MOTIOND_PATH) + " --clock sim --duration 0.5 > /dev/null 2>&1").c_str());
-  EXPECT_EQ(rc, 0);
+  NotifyHarness h("");
+  h.start({"--config", h.config_path(), "--clock", "sim", "--duration", "0.5"}, /*advertise=*/false);
+  EXPECT_EQ(h.wait_exit(30.0), 0) << h.log();
+  EXPECT_TRUE(h.messages().empty()) << "sent without NOTIFY_SOCKET: " << h.messages().front().text;
+  EXPECT_NE(h.log().find("summary"), std::string::npos) << h.log();
+}
+
+TEST(SdNotify, AValidationRunTellsTheManagerNothing) {
+  // As an ExecStartPre=motiond --check-config would run, with the service's NOTIFY_SOCKET.
+  NotifyHarness h("");
+  h.start({"--check-config", h.config_path()});
+  EXPECT_EQ(h.wait_exit(30.0), 0) << h.log();
+  EXPECT_NE(h.log().find("valid"), std::string::npos) << h.log();
+  EXPECT_TRUE(h.messages().empty()) << h.messages().front().text;
+}
+
+TEST(SdNotify, AStartThatFailsIsNeverReported) {
+  // Rows 4 and 14 of docs/faults.md: a start-up that fails exits non-zero and systemd is never
+  // told READY. Here the configuration is refused.
+  NotifyHarness h("");
+  const std::string bad = h.write_config("bad.yaml", "clock: real\nrt:\n  period_us: .nan\n");
+  h.start({"--config", bad});
+  EXPECT_EQ(h.wait_exit(30.0), 1) << h.log();
+  EXPECT_NE(h.log().find("bad.yaml:3:"), std::string::npos) << h.log();
+  for (const auto& m : h.messages()) EXPECT_NE(m.text, "READY=1");
+  EXPECT_TRUE(h.messages().empty()) << h.messages().front().text;
 }
 
 }  // namespace
