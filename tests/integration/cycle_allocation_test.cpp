@@ -1,14 +1,21 @@
-// FAULTS.md row 15: the whole cycle (simulated bus, safety, trajectory, law, limits, rings)
-// runs 10⁶ cycles on simulated time with zero heap allocations, counted by the trap. A
-// sanitizer build, whose runtime costs tens of times more per cycle, runs 10⁵.
+// docs/faults.md row 15: the whole cycle (simulated bus, safety, trajectory, law, limits, rings)
+// runs 10⁶ cycles on simulated time with zero heap allocations, counted by the trap (a
+// sanitizer build, whose runtime costs tens of times more per cycle, runs 10⁵), and every kind
+// of command goes through the trapped cycle too.
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "config/loader.hpp"
 #include "daemon/assembly.hpp"
 #include "rt/clock.hpp"
 #include "rt/sanitizer.hpp"
+#include "tests/integration/scripted_task.hpp"
 #include "tests/support/alloc_trap.hpp"
 
 namespace motion {
@@ -41,6 +48,124 @@ TEST(CycleAllocation, LongRunWithoutHeapUse) {
     EXPECT_GT(rms, 0.0);
   }
   EXPECT_GT(cycle->samples().dropped(), 0u);  // nobody drained the ring: it dropped, it did not grow
+}
+
+using daemon::GroupCommand;
+using daemon::GroupState;
+
+GroupCommand command(GroupCommand::Type type, std::uint64_t sequence) {
+  GroupCommand c;
+  c.type = type;
+  c.sequence = sequence;
+  return c;
+}
+
+GroupCommand move_to(std::uint64_t sequence, control::MotionShape shape, double shoulder_rad) {
+  GroupCommand m = command(GroupCommand::Type::kMove, sequence);
+  m.axis_mask = 0x1;
+  m.target_rad[0] = shoulder_rad;
+  m.shape = shape;
+  m.velocity_limit_rad_s = 1.0;
+  return m;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Every kind of command an operator (or the e-stop input) can send, through the trapped cycle:
+// the command path (ring, re-check, trajectory planning, law switch, gain swap, stops) must be
+// as allocation-free as the steady state. Each command's effect is checked, so none was a no-op.
+TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
+  std::string yaml(config::embedded_default_yaml());
+  yaml = replaced(yaml, "program:\n  enabled: true", "program:\n  enabled: false");
+  // Computed torque prepared beside PID, for set-law.
+  yaml = replaced(yaml, "    pid:\n      anti_windup",
+                  "    ctc:\n      gains:\n        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n"
+                  "        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n    pid:\n      anti_windup");
+  const config::Config cfg = config::load_string(yaml, "every_command.yaml");
+  ASSERT_EQ(daemon::prepared_laws(cfg, cfg.groups[0]), (std::vector<std::string>{"pid", "ctc"}));
+
+  GroupCommand trajectory = command(GroupCommand::Type::kTrajectory, 5);
+  trajectory.axis_mask = 0x2;
+  trajectory.waypoint_count = 2;
+  trajectory.waypoint_time_s[0] = 0.5;
+  trajectory.waypoint_rad[0][1] = 0.1;
+  trajectory.waypoint_time_s[1] = 1.0;
+  trajectory.waypoint_rad[1][1] = 0.2;
+  GroupCommand jog = command(GroupCommand::Type::kJog, 6);
+  jog.axis_mask = 0x1;
+  jog.velocity_rad_s[0] = 0.2;
+  jog.deadline_ns = 200 * rt::kNanosPerMilli;  // not renewed: the deadman stops it
+  GroupCommand gains = command(GroupCommand::Type::kSetGains, 7);
+  gains.axis_mask = 0x2;
+  gains.gains = {200.0, 2000.0, 7.0, 0.0};
+  GroupCommand to_ctc = command(GroupCommand::Type::kSetLaw, 11);
+  to_ctc.law_index = 1;
+  constexpr std::uint64_t kEnd = 9500;
+
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  test::ScriptedTask task(*cycle);
+  task.script = {{10, command(GroupCommand::Type::kEnable, 1)},
+                 {300, move_to(2, control::MotionShape::kQuintic, 0.3)},
+                 {1500, move_to(3, control::MotionShape::kTrapezoid, 0.0)},
+                 {2700, move_to(4, control::MotionShape::kSCurve, 0.2)},
+                 {3900, trajectory},
+                 {5200, jog},
+                 {5800, gains},
+                 {6000, command(GroupCommand::Type::kQuickStop, 8)},
+                 {6500, command(GroupCommand::Type::kEStop, 9)},
+                 {6700, command(GroupCommand::Type::kFaultReset, 10)},
+                 {6800, to_ctc},
+                 {6900, command(GroupCommand::Type::kEnable, 12)},
+                 {7300, move_to(13, control::MotionShape::kQuintic, 0.0)},
+                 {8600, command(GroupCommand::Type::kDisable, 14)}};
+  task.last_cycle = kEnd;
+  // What the task keeps is reserved up front: the only heap use the trap may see is the cycle's.
+  task.samples.reserve(kEnd + 100);
+  task.events.reserve(1000);
+  rt::SimClock clock;
+  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+  std::uint64_t allocations = 0;
+  {
+    test::AllocTrapScope trap;
+    loop.run();
+    allocations = test::alloc_trap_count();
+  }
+  cycle->deactivate();
+  EXPECT_EQ(allocations, 0u);
+  ASSERT_GE(task.samples.size(), kEnd);
+
+  auto state_at = [&](std::uint64_t k) { return task.samples.at(k).state; };
+  auto count = [&](rt::EventCode code) {
+    return std::count_if(task.events.begin(), task.events.end(), [code](const rt::Event& e) { return e.code == code; });
+  };
+  for (const auto& e : task.events) EXPECT_NE(e.code, rt::EventCode::kCommandRejected) << "cycle " << e.cycle;
+  EXPECT_EQ(state_at(290), GroupState::kEnabled);
+  // Three moves, the trajectory and the move under computed torque each reach their end.
+  EXPECT_EQ(count(rt::EventCode::kMotionDone), 5);
+  EXPECT_NEAR(task.samples.at(1490).reference_rad[0], 0.3, 1e-9);
+  EXPECT_NEAR(task.samples.at(2690).reference_rad[0], 0.0, 1e-9);
+  EXPECT_NEAR(task.samples.at(3890).reference_rad[0], 0.2, 1e-9);
+  EXPECT_NEAR(task.samples.at(3900 + 1000).reference_rad[1], 0.2, 1e-9);
+  // The jog moved the shoulder, then its deadman ramped it to rest.
+  EXPECT_EQ(count(rt::EventCode::kCommandDeadline), 1);
+  EXPECT_GT(task.samples.at(5390).reference_rad[0], 0.2 + 0.01);
+  EXPECT_EQ(task.samples.at(5790).reference_velocity_rad_s[0], 0.0);
+  EXPECT_EQ(count(rt::EventCode::kQuickStop), 1);
+  EXPECT_EQ(state_at(6490), GroupState::kDisabled);
+  EXPECT_EQ(count(rt::EventCode::kEStop), 1);
+  EXPECT_EQ(state_at(6690), GroupState::kFault);
+  EXPECT_EQ(state_at(6790), GroupState::kDisabled);
+  EXPECT_EQ(task.samples.at(6790).law, 0);
+  EXPECT_EQ(task.samples.at(6890).law, 1);
+  EXPECT_EQ(state_at(7290), GroupState::kEnabled);
+  EXPECT_NEAR(task.samples.at(8590).position_rad[0], 0.0, 5e-3);
+  EXPECT_EQ(state_at(kEnd - 10), GroupState::kDisabled);
 }
 
 TEST(AllocTrap, CountsAllocationsOfTheArmedThread) {
