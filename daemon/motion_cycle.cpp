@@ -24,7 +24,9 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
   events_.begin_cycle(timing.cycle, timing.t_k);
   events_.set_source(rt::EventSource::kLoop, 0);
   if (timing.consecutive_overruns > 0) {
-    events_.post(rt::Severity::kWarning, rt::EventCode::kOverrun, -1, timing.consecutive_overruns, timing.overrun_limit);
+    const auto late = rt::lateness_bytes(timing.overrun_late_ns);
+    events_.post(rt::Severity::kWarning, rt::EventCode::kOverrun, -1, timing.consecutive_overruns, timing.overrun_limit,
+                 late.data(), late.size());
   }
 
   const rt::Nanos t0 = timing.work_start;

@@ -55,7 +55,12 @@ void Supervisor::log_event(const rt::Event& e, const std::string& note) const {
               raw, note.empty() ? "" : " ", note);
 }
 
+void Supervisor::log_overruns() {
+  if (!overruns_.empty()) spdlog::warn("{}", overruns_.take_line());
+}
+
 void Supervisor::log_status() {
+  log_overruns();
   const char* state = latest_.empty() ? "none" : group_state_name(latest_.front().state);
   spdlog::info("cycles {} | wake p99 {:.1f} us max {:.1f} us | compute p99 {:.1f} us | overruns {} | state {} | "
                "max following error {:.2e} rad",
@@ -77,7 +82,8 @@ void Supervisor::poll() {
       ++faults_;
       if (on_fault) note = on_fault(e);
     }
-    log_event(e, note);
+    if (e.code == rt::EventCode::kOverrun) overruns_.add(e);
+    else log_event(e, note);
     if (on_event) on_event(e);
   }
   CycleSample s;
@@ -90,10 +96,16 @@ void Supervisor::poll() {
     if (on_sample) on_sample(s);
   }
   loop_.read_summary(stats_);
-  if (status_interval_ns_ > 0 && rt::monotonic_now() >= next_status_) {
+  const rt::Nanos now = rt::monotonic_now();
+  if (status_interval_ns_ > 0 && now >= next_status_) {
     next_status_ += status_interval_ns_;
     log_status();
   }
+  if (status_interval_ns_ == 0 && now >= next_overrun_line_) {
+    next_overrun_line_ = now + rt::kNanosPerSecond;
+    log_overruns();
+  }
+  if (loop_.finished()) log_overruns();
 }
 
 }  // namespace motion::daemon

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "daemon/motion_cycle.hpp"
+#include "daemon/overrun_tally.hpp"
 #include "rt/cycle_loop.hpp"
 
 namespace motion::daemon {
@@ -22,7 +23,9 @@ struct Naming {
 
 /// The non-RT side of the loop: drains the event and sample rings, logs events and a periodic
 /// status line, keeps the latest sample of each group. Runs on the main thread; never blocks
-/// the RT thread (the rings drop when it falls behind, and the drops are counted).
+/// the RT thread (the rings drop when it falls behind, and the drops are counted). Overrun
+/// warnings are logged as one summary line per status interval (every second when status
+/// lines are off) and when the loop ends; every other event gets its own line.
 class Supervisor {
  public:
   Supervisor(rt::CycleLoop& loop, MotionCycle& cycle, Naming naming, double status_interval_s);
@@ -47,6 +50,7 @@ class Supervisor {
  private:
   void log_event(const rt::Event& e, const std::string& note) const;
   void log_status();
+  void log_overruns();
 
   rt::CycleLoop& loop_;
   MotionCycle& cycle_;
@@ -58,6 +62,8 @@ class Supervisor {
   rt::StatsSummary stats_;
   std::vector<CycleSample> latest_;
   double max_error_since_status_ = 0.0;
+  OverrunTally overruns_;
+  rt::Nanos next_overrun_line_ = 0;  // only when status lines are off
 };
 
 }  // namespace motion::daemon

@@ -12,6 +12,7 @@ void CycleLoop::run() noexcept {
   const Nanos t0 = (clock_.now() / period + 2) * period;
   std::uint64_t k = 0;
   std::uint32_t consecutive = 0;
+  Nanos late = 0;
   bool limit_reported = false;
 
   while (!stop_.load(std::memory_order_relaxed)) {
@@ -26,6 +27,7 @@ void CycleLoop::run() noexcept {
     timing.work_start = work_start;
 
     timing.consecutive_overruns = consecutive;
+    timing.overrun_late_ns = consecutive > 0 ? late : 0;
     timing.overrun_limit = config_.overrun_limit;
     timing.overrun_limit_reached = consecutive >= config_.overrun_limit && config_.overrun_limit > 0;
     if (timing.overrun_limit_reached && limit_reported) {
@@ -55,6 +57,7 @@ void CycleLoop::run() noexcept {
     ++k;
     const Nanos next_wake = t0 + static_cast<Nanos>(k) * period - config_.shift_ns;
     if (end > next_wake) {
+      late = end - next_wake;
       ++stats_.overruns;
       ++consecutive;
       if (consecutive > stats_.max_consecutive_overruns) {

@@ -21,6 +21,7 @@ struct CycleTiming {
   Nanos actual_wake = 0;        ///< when the thread really woke
   Nanos work_start = 0;         ///< CLOCK_MONOTONIC when the cycle's work began (phase times)
   std::uint32_t consecutive_overruns = 0;  ///< overruns in a row that ended just before this cycle
+  Nanos overrun_late_ns = 0;               ///< with an overrun: how far the last cycle ended past its next wake
   std::uint32_t overrun_limit = 0;        ///< the configured K (0: overruns never stop the machine)
   bool overrun_limit_reached = false;      ///< the configured K in a row was reached
   bool shutdown_requested = false;         ///< a clean stop was asked for: ramp down, then finish

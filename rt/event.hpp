@@ -20,7 +20,8 @@ enum class EventCode : std::uint16_t {
   kFrameError = 14,        ///< malformed frames in a row exceeded the limit
   kBusErrorPassive = 15,   ///< CAN controller error passive
   kBusOff = 16,            ///< CAN controller bus-off: all axes on the bus are lost
-  kOverrun = 20,           ///< one cycle ended after the next planned wake
+  kOverrun = 20,           ///< one cycle ended after the next planned wake; value = overruns in a row,
+                           ///< limit = K, raw = how late it ended (int64 ns, see overrun_lateness)
   kOverrunLimit = 21,      ///< K overruns in a row
   kFollowingError = 30,    ///< |q_ref − q| above the limit; value = error, limit = limit
   kNonFinite = 31,         ///< NaN/Inf in feedback or in a controller output
@@ -53,6 +54,21 @@ struct Event {
   std::array<std::uint8_t, 8> raw{};
   std::uint8_t raw_len = 0;
 };
+
+/// An overrun's lateness (ns past the wake it had to end by) as the 8 raw bytes of its event,
+/// little-endian, and back (0 when the event carries none). RT-safe.
+inline std::array<std::uint8_t, 8> lateness_bytes(Nanos late_ns) noexcept {
+  std::array<std::uint8_t, 8> b{};
+  const auto u = static_cast<std::uint64_t>(late_ns);
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(u >> (8 * i));
+  return b;
+}
+inline Nanos overrun_lateness(const Event& e) noexcept {
+  if (e.raw_len != 8) return 0;
+  std::uint64_t u = 0;
+  for (std::size_t i = 0; i < 8; ++i) u |= static_cast<std::uint64_t>(e.raw[i]) << (8 * i);
+  return static_cast<Nanos>(u);
+}
 
 /// Stable snake_case name of a code, for logs and telemetry.
 const char* event_name(EventCode code) noexcept;

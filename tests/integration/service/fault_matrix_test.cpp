@@ -204,6 +204,7 @@ TEST(FaultMatrix, Row9OverrunsBelowTheLimitWarnTheLimitStopsTheGroup) {
     if (x.code == EventCode::kOverrun) {
       ++warnings;
       EXPECT_EQ(x.limit, static_cast<double>(loop_config(cfg, 0).overrun_limit)) << "the warning names the configured limit";
+      EXPECT_EQ(rt::overrun_lateness(x), loop_config(cfg, 0).period_ns / 2) << "and how late the cycle ended";
     }
     if (x.code == EventCode::kOverrunLimit && !limit) limit = x;
     if (x.code == EventCode::kOverrunLimit || x.severity == rt::Severity::kFault) {
