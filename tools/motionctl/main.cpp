@@ -212,6 +212,10 @@ int main(int argc, char** argv) {
   if (const char* d = std::getenv("MOTION_DDS_DOMAIN")) g.domain = std::atoi(d);
   CLI::App app{"motionctl: status, commands and recordings of motiond over DDS"};
   app.require_subcommand(1);
+  // Global options may come anywhere, also after the subcommand (`motionctl status --json`):
+  // a subcommand hands what it does not know to its parent. Set before the subcommands are
+  // made, which inherit it (nested ones too: `gains get --json`).
+  app.fallthrough();
   app.add_option("--domain", g.domain, "DDS domain id (env MOTION_DDS_DOMAIN)")->check(CLI::Range(0, 232));
   app.add_option("--timeout", g.timeout_s, "seconds to wait for motiond and for replies")->check(CLI::PositiveNumber);
   app.add_flag("--json", g.json, "machine-readable output");

@@ -69,6 +69,24 @@ TEST_F(MotionctlTest, StatusJsonListsTheAxes) {
   EXPECT_NE(table.out.find("elbow"), std::string::npos);
 }
 
+TEST_F(MotionctlTest, GlobalOptionsMayFollowTheSubcommand) {
+  start_daemon();
+  // As the README and users write them: after the subcommand, and after a nested one.
+  for (const std::string& args : {std::string("status --json"), std::string("status --timeout 5 --json"),
+                                  std::string("gains get --json")}) {
+    CliRun r = motionctl(args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    auto j = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_TRUE(j.is_object()) << args << ": " << r.out;
+    ASSERT_EQ(j["axes"].size(), 2u) << args;
+    EXPECT_EQ(j["axes"][1]["name"], "elbow") << args;
+  }
+  // A subcommand's own option is still its own, and an unknown one is still an error.
+  CliRun bad = motionctl("status --no-such-option");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("--no-such-option"), std::string::npos) << bad.err;
+}
+
 TEST_F(MotionctlTest, EnableAndMoveByName) {
   start_daemon();
   ASSERT_EQ(motionctl("enable").status, 0);
