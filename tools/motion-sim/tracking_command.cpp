@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -40,6 +41,22 @@ Claim beats(const std::map<std::string, TrackingRun>& runs, const std::string& a
   const double ma = total_mse(runs.at(a + "/" + condition));
   const double mb = total_mse(runs.at(b + "/" + condition));
   return {a + " beats " + b + " under " + condition, ma < mb, a + " " + sci(ma) + " < " + b + " " + sci(mb)};
+}
+
+/// a's edge over b under c: how many times lower a's total MSE is.
+double edge(const std::map<std::string, TrackingRun>& runs, const std::string& a, const std::string& b,
+            const std::string& condition) {
+  return total_mse(runs.at(b + "/" + condition)) / total_mse(runs.at(a + "/" + condition));
+}
+
+/// "a's edge over b is smaller under `worse` than under `better`": the advantage a law draws
+/// from its model shrinks where the model no longer matches the world.
+Claim edge_shrinks(const std::map<std::string, TrackingRun>& runs, const std::string& a, const std::string& b,
+                   const std::string& better, const std::string& worse) {
+  const double eb = edge(runs, a, b, better), ew = edge(runs, a, b, worse);
+  std::ostringstream ev;
+  ev << std::setprecision(3) << "x" << eb << " under " << better << " > x" << ew << " under " << worse;
+  return {a + "'s edge over " + b + " shrinks from " + better + " to " + worse, ew < eb, ev.str()};
 }
 
 bool write_plot(const std::filesystem::path& dir, const TrackingRun& run) {
@@ -89,8 +106,30 @@ int tracking(const std::string& format, const std::string& plot_dir, double dura
     }
   }
 
-  std::vector<Claim> claims = {beats(runs, "ctc", "pid", "ideal"), beats(runs, "adaptive", "ctc", "noise_bias"),
-                               beats(runs, "robust", "ctc", "noise_bias"), beats(runs, "adaptive", "ctc", "coupling")};
+  // What each law should do, by the theory of its design, computed from the runs:
+  //  - with an exact model, computed torque beats PID;
+  //  - inside the robust law's class (bias, the modelled coupling) robust and adaptive beat
+  //    computed torque;
+  //  - beyond the class the robust law's correction is capped at rho: adaptive, uncapped, beats it;
+  //  - a heavier forearm is partly a torque scale and a bias: adaptive beats computed torque;
+  //  - computed torque pays for every model error (payload, friction, the coupling in no model):
+  //    its edge over PID, which relies on no model, shrinks under each;
+  //  - adaptation helps less where the world has what its regressor lacks (coupling 2 -> 1,
+  //    friction's sign) than where the regressor matches (coupling 1 -> 2).
+  // Slotine-Li guarantees the tracking error, not the estimates: without persistent excitation
+  // they need not reach the true parameters, so they are printed, not checked.
+  std::vector<Claim> claims = {beats(runs, "ctc", "pid", "ideal"),
+                               beats(runs, "adaptive", "ctc", "noise_bias"),
+                               beats(runs, "robust", "ctc", "noise_bias"),
+                               beats(runs, "adaptive", "ctc", "coupling"),
+                               beats(runs, "robust", "ctc", "coupling"),
+                               beats(runs, "adaptive", "robust", "bias_beyond_bound"),
+                               beats(runs, "adaptive", "ctc", "payload"),
+                               edge_shrinks(runs, "ctc", "pid", "ideal", "payload"),
+                               edge_shrinks(runs, "ctc", "pid", "ideal", "friction"),
+                               edge_shrinks(runs, "ctc", "pid", "ideal", "unmodelled_coupling"),
+                               edge_shrinks(runs, "adaptive", "ctc", "coupling", "unmodelled_coupling"),
+                               edge_shrinks(runs, "adaptive", "ctc", "coupling", "friction")};
 
   std::ostream& out = std::cout;
   const bool md = format == "md";
@@ -101,6 +140,7 @@ int tracking(const std::string& format, const std::string& plot_dir, double dura
   out << c << "duration_s: " << duration << ", period_s: " << opt.period_s << ", plant RK4 substeps: " << opt.substeps
       << ", encoder: 17 bit, velocity: model-based observer" << (md ? "  \n" : "\n");
   out << c << "noise seed: " << seed << (md ? "  \n" : "\n");
+  out << c << motion::sim::robust_uncertainty_description() << (md ? "  \n" : "\n");
   for (const auto& condition : conditions) {
     out << c << "condition " << condition << ": " << motion::sim::tracking_condition_description(condition)
         << (md ? "  \n" : "\n");
@@ -125,6 +165,13 @@ int tracking(const std::string& format, const std::string& plot_dir, double dura
         }
       }
     }
+  }
+  if (md) out << "\n";
+  for (const auto& condition : conditions) {
+    const auto& e = runs.at("adaptive/" + condition).estimate;
+    if (e.size() != 5) continue;
+    out << c << (md ? "- " : "") << "adaptive estimate under " << condition << ": scale [" << e[0] << ", " << e[1]
+        << "], bias [" << e[2] << ", " << e[3] << "] N m, coupling " << e[4] << " N m s/rad" << (md ? "  \n" : "\n");
   }
   bool all = true;
   if (md) out << "\n";

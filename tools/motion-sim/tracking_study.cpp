@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "control/estimation/velocity_observer.hpp"
@@ -26,6 +27,10 @@ constexpr double kTorqueLimit[kJoints] = {200.0, 60.0};
 constexpr double kNaturalFrequency = 20.0;  // rad/s, shared by every law's design
 constexpr double kEncoderCounts = 131072.0;
 constexpr double kOffset = 0.05;  // initial position error (rad), as in the report's runs
+// The class of model error the robust law is designed for: a constant torque bias up to 5 % of
+// each joint's torque limit, and a joint 1 → 2 velocity coupling up to 5 N m s/rad.
+constexpr double kBiasBoundFraction = 0.05;
+constexpr double kCouplingBound = 5.0;
 
 // A loop through five poses, 1.5 s per leg, repeated.
 constexpr double kPoses[][kJoints] = {{0.0, 0.0}, {0.9, -0.8}, {0.3, 0.7}, {-0.5, 0.2}, {0.6, -0.3}};
@@ -58,6 +63,7 @@ void plan_path(control::WaypointPath& path, double duration) {
 
 struct Condition {
   control::TwoLinkParams plant;
+  control::JointFriction friction;  // the plant's; no law models any
   Disturbance disturbance;
 };
 
@@ -76,8 +82,17 @@ Condition make_condition(const std::string& name) {
   } else if (name == "unmodelled_coupling") {
     c.disturbance.coupling_source[0] = 1;  // the reverse: joint 2 into joint 1
     c.disturbance.coupling_gain[0] = 4.0;
+  } else if (name == "bias_beyond_bound") {
+    // Three times the robust law's class on both joints: still a constant bias (the adaptive
+    // regressor has it), but beyond the ρ the robust law was given.
+    for (int i = 0; i < kJoints; ++i) c.disturbance.bias_nm[i] = 3.0 * kBiasBoundFraction * kTorqueLimit[i];
   } else if (name == "payload") {
     c.plant.m2 += 2.0;  // the model still believes the nominal forearm
+  } else if (name == "friction") {
+    // Coulomb and viscous friction in the joints: a torque that flips with the velocity's sign,
+    // which no constant bias, torque scale or coupling column can represent.
+    c.friction.joint[0] = {6.0, 6.0, 0.1, 2.0, 0.01};
+    c.friction.joint[1] = {2.0, 2.0, 0.1, 0.5, 0.01};
   } else {
     throw std::invalid_argument("tracking: unknown condition '" + name + "'");
   }
@@ -86,14 +101,38 @@ Condition make_condition(const std::string& name) {
 
 }  // namespace
 
+const UncertaintyClass& robust_uncertainty_class() {
+  static const UncertaintyClass c = [] {
+    UncertaintyClass u;
+    double sum = 0.0;
+    for (int i = 0; i < kJoints; ++i) {
+      u.bias_max_nm.push_back(kBiasBoundFraction * kTorqueLimit[i]);
+      sum += u.bias_max_nm.back() * u.bias_max_nm.back();
+    }
+    u.coupling_max_nm_s = kCouplingBound;
+    u.rho = std::sqrt(sum + kCouplingBound * kCouplingBound);
+    return u;
+  }();
+  return c;
+}
+
+std::string robust_uncertainty_description() {
+  const UncertaintyClass& u = robust_uncertainty_class();
+  std::ostringstream s;
+  s << "robust_ctc designed for |bias_i| <= " << kBiasBoundFraction * 100.0 << " % of the torque limit (";
+  for (std::size_t i = 0; i < u.bias_max_nm.size(); ++i) s << (i ? ", " : "") << u.bias_max_nm[i];
+  s << " N m) and |coupling| <= " << u.coupling_max_nm_s << " N m s/rad: rho = ||(b_max, k_max)|| = " << u.rho;
+  return s.str();
+}
+
 const std::vector<std::string>& tracking_laws() {
   static const std::vector<std::string> laws = {"pid", "ctc", "robust", "adaptive"};
   return laws;
 }
 
 const std::vector<std::string>& tracking_conditions() {
-  static const std::vector<std::string> conditions = {"ideal", "noise_bias", "coupling", "unmodelled_coupling",
-                                                      "payload"};
+  static const std::vector<std::string> conditions = {"ideal", "noise_bias", "coupling", "bias_beyond_bound",
+                                                      "unmodelled_coupling", "payload", "friction"};
   return conditions;
 }
 
@@ -105,17 +144,19 @@ std::string tracking_trajectory_description() {
 
 std::string tracking_condition_description(const std::string& name) {
   if (name == "ideal") return "exact model";
-  if (name == "noise_bias") return "torque bias [6, 2] N m + Gaussian noise sigma [1, 0.3] N m per cycle";
-  if (name == "coupling") return "joint 2 receives 4 N m s/rad x qd1 (modelled by the adaptive regressor)";
-  if (name == "unmodelled_coupling") return "joint 1 receives 4 N m s/rad x qd2 (not in any regressor)";
-  if (name == "payload") return "forearm 2 kg heavier than the model";
+  if (name == "noise_bias") return "torque bias [6, 2] N m (inside robust's class) + Gaussian noise sigma [1, 0.3] N m per cycle";
+  if (name == "coupling") return "joint 2 receives 4 N m s/rad x qd1 (in both regressors, inside robust's class)";
+  if (name == "bias_beyond_bound") return "torque bias [30, 9] N m: 3x robust's class (in both regressors)";
+  if (name == "unmodelled_coupling") return "joint 1 receives 4 N m s/rad x qd2 (in no regressor)";
+  if (name == "payload") return "forearm 2 kg heavier than the model (adaptive's torque scale covers part of it)";
+  if (name == "friction") return "Coulomb [6, 2] N m + viscous [2, 0.5] N m s/rad in the joints (in no model or regressor)";
   throw std::invalid_argument("tracking: unknown condition '" + name + "'");
 }
 
 TrackingRun run_tracking(const std::string& law_name, const std::string& condition_name, const TrackingOptions& opt) {
   const Condition condition = make_condition(condition_name);
   control::TwoLinkArm plant_arm(condition.plant);
-  control::RigidPlant rigid(plant_arm, control::JointFriction{});
+  control::RigidPlant rigid(plant_arm, condition.friction);
   DisturbedPlant plant(rigid, condition.disturbance, opt.seed);
 
   // Every law and the observer use the nominal model through the general chain code.
@@ -147,6 +188,7 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
   control::ExtendedRegressor robust_regressor(model, robust_regressor_config);
 
   std::unique_ptr<control::Controller> law;
+  const control::AdaptiveCtcController* adaptive = nullptr;
   if (law_name == "pid") {
     control::PidConfig c;
     c.torque_limit_nm = limit;
@@ -166,7 +208,7 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
     control::RobustCtcConfig c;
     c.torque_limit_nm = limit;
     for (int i = 0; i < kJoints; ++i) c.axis[i] = {wn, 2.0 * m0(i, i) * wn};
-    c.rho = 8.0;      // N m: covers the largest bias of the study
+    c.rho = robust_uncertainty_class().rho;  // from the stated class, not from any condition's values
     c.epsilon = 0.5;  // rad/s of ‖Yᵀr‖: inside it the correction is a gain ρ/ε on r
     law = std::make_unique<control::RobustCtcController>(robust_regressor, c);
   } else if (law_name == "adaptive") {
@@ -175,7 +217,9 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
     for (int i = 0; i < kJoints; ++i) c.axis[i] = {wn, 2.0 * m0(i, i) * wn};
     c.adaptation_gain.resize(regressor.parameters());
     c.adaptation_gain << 0.05, 0.05, 400.0, 100.0, 40.0;  // scale ×2, bias ×2, coupling
-    law = std::make_unique<control::AdaptiveCtcController>(regressor, c);
+    auto a = std::make_unique<control::AdaptiveCtcController>(regressor, c);
+    adaptive = a.get();
+    law = std::move(a);
   } else {
     throw std::invalid_argument("tracking: unknown law '" + law_name + "'");
   }
@@ -231,6 +275,10 @@ TrackingRun run_tracking(const std::string& law_name, const std::string& conditi
     }
   }
   for (double& m : run.mse_rad2) m = run.finite ? m / static_cast<double>(cycles) : std::numeric_limits<double>::infinity();
+  if (adaptive != nullptr) {
+    const auto& pi = adaptive->estimate();
+    run.estimate.assign(pi.data(), pi.data() + pi.size());
+  }
   return run;
 }
 

@@ -24,10 +24,21 @@ struct TrackingRun {
   std::vector<double> max_tau_nm;    ///< per joint
   std::vector<double> max_tau_settled_nm;  ///< per joint, after the first second (start transient excluded)
   bool finite = true;                ///< false if the run diverged
+  std::vector<double> estimate;      ///< adaptive: π̂ at the end (scale ×2, bias ×2, coupling); else empty
   // Time series when recorded: t, then per joint reference and actual position.
   std::vector<double> t_s;
   std::vector<std::vector<double>> reference, actual;
 };
+
+/// The uncertainty class the robust law is designed for, and its ρ = ‖(b_max, κ_max)‖ in the
+/// robust regressor's parameters (bias per joint, joint 1 → 2 velocity coupling).
+struct UncertaintyClass {
+  std::vector<double> bias_max_nm;  ///< per joint: a stated fraction of the torque limit
+  double coupling_max_nm_s = 0.0;   ///< N m s/rad
+  double rho = 0.0;
+};
+const UncertaintyClass& robust_uncertainty_class();
+std::string robust_uncertainty_description();
 
 const std::vector<std::string>& tracking_laws();
 const std::vector<std::string>& tracking_conditions();
