@@ -154,6 +154,7 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   scratch_ = std::make_unique<control::PlannedMotion>();
   dds::MotiondDdsSetup setup = make_setup(config);
   setup.validation.motion_check = [this](const dds::Command& c) { return check_motion(c); };
+  setup.validation.state_check = [this](const dds::Command& c) { return check_state(c); };
   dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
                config.dds.domain_id);
@@ -178,6 +179,14 @@ std::string DdsLink::check_motion(const dds::Command& command) {
   return {};
 }
 
+std::string DdsLink::check_state(const dds::Command& command) {
+  if (command.kind != dds::CommandKind::kSetGains) return {};
+  std::lock_guard<std::mutex> lock(reference_mutex_);
+  const std::string& law = checked_law_index_ < laws_.size() ? laws_[checked_law_index_] : laws_.front();
+  if (law == "pid") return {};
+  return "set-gains refused: the law in use is " + law + ", and gains are PID's (set-law pid first, while disabled)";
+}
+
 void DdsLink::on_sample(const CycleSample& s) {
   if (s.group != 0) return;  // the DDS side speaks for the first group
   dds::CycleTelemetry t;
@@ -192,6 +201,7 @@ void DdsLink::on_sample(const CycleSample& s) {
     std::lock_guard<std::mutex> lock(reference_mutex_);
     for (std::size_t i = 0; i < s.axis_count && i < axis_count_; ++i) last_reference_[static_cast<Eigen::Index>(i)] = s.reference_rad[i];
     have_reference_ = true;
+    checked_law_index_ = s.law;
   }
   t.axis_count = s.axis_count;
   for (std::size_t i = 0; i < s.axis_count && i < t.axes.size(); ++i) {
@@ -212,11 +222,10 @@ void DdsLink::on_sample(const CycleSample& s) {
 void DdsLink::on_event(const rt::Event& event) { dds_->publish_event(event); }
 
 void DdsLink::tick() {
+  // motiond/state goes out in batches of dds.state_batch as configured: a partly filled batch is
+  // written only when the publisher closes (a flush on every tick would cut them short).
   const rt::Nanos now = rt::monotonic_now();
-  if (!dds_->stats_due(now)) {
-    dds_->flush();
-    return;
-  }
+  if (!dds_->stats_due(now)) return;
   dds::StatsReport* report = report_.get();
   report->stamp = now;
   report->period = loop_.config().period_ns;
@@ -229,7 +238,6 @@ void DdsLink::tick() {
   report->law = law_index_ < laws_.size() ? laws_[law_index_] : laws_.front();
   report->group_state = wire_state(last_state_, moving_);
   dds_->publish_stats(*report);
-  dds_->flush();
 }
 
 }  // namespace motion::daemon

@@ -48,9 +48,13 @@ class DdsLink {
   /// Whether a trajectory can be followed from the group's latest reference: answered to the
   /// client before the command is queued (the cycle checks again, from where it then is).
   std::string check_motion(const dds::Command& command);
+  /// Whether the law in use takes the command (set-gains sets PID gains): answered to the client
+  /// instead of a reply "accepted" for a command the cycle would then refuse.
+  std::string check_state(const dds::Command& command);
   std::size_t axis_count_ = 0;
   control::JointLimits axis_limits_;
-  std::mutex reference_mutex_;  // on_sample (supervisor thread) vs. check_motion (command thread)
+  std::mutex reference_mutex_;  // on_sample (supervisor thread) vs. check_motion/check_state (command thread)
+  std::uint8_t checked_law_index_ = 0;  ///< law_index_ for the command thread, under reference_mutex_
   control::JointVector last_reference_;
   bool have_reference_ = false;
   std::unique_ptr<control::PlannedMotion> scratch_;  ///< large: allocated once

@@ -242,6 +242,10 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     std::string why = context.motion_check(cmd);
     if (!why.empty()) return reject(RejectReason::kOutOfLimits, std::move(why));
   }
+  if (context.state_check) {
+    std::string why = context.state_check(cmd);
+    if (!why.empty()) return reject(RejectReason::kWrongState, std::move(why));
+  }
   return out;
 }
 

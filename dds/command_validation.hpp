@@ -29,6 +29,10 @@ struct ValidationContext {
   /// trajectory can be followed within the limits from where the group is): a non-empty message
   /// refuses it with kOutOfLimits. Runs on the validating thread; may be empty.
   std::function<std::string(const Command&)> motion_check;
+  /// The owner's word on whether the group, as it is now, can take a command that passed every
+  /// check above, for what only the owner knows (e.g. set-gains needs the law in use to take
+  /// gains): a non-empty message refuses it with kWrongState. Validating thread; may be empty.
+  std::function<std::string(const Command&)> state_check;
 };
 
 /// The outcome of validating one request: either an accepted Command, or a reason and a

@@ -1,7 +1,14 @@
+# A scripted stand-in for motiond's DDS side: for motionctl's parsing and for the DDS library's
+# own transport properties (security, ROS 2 types, loopback sockets). It does not implement
+# motiond's command rules; those are tested against motiond itself (dds_integration_test).
 add_library(motion_dds_fake STATIC fake_motiond.cpp)
 target_link_libraries(motion_dds_fake PUBLIC motion_dds PRIVATE motion_warnings)
 
-motion_test(dds_integration_test LABELS integration SOURCES telemetry_command_test.cpp LIBS motion_dds_fake)
+# Command semantics and telemetry of motiond itself, over DDS.
+motion_test(dds_integration_test LABELS integration SOURCES motiond_commands_test.cpp
+            LIBS motion_dds motion_config motion_test_subprocess)
+target_compile_definitions(dds_integration_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>")
+add_dependencies(dds_integration_test motiond)
 
 # The ROS 2 reader's own types, from its own IDL copy (never the publisher's dds/idl).
 motion_idl_types(motion_test_ros2_idl IDL ros2_idl/ros2_joint_state.idl OPTIONS -typeros2)

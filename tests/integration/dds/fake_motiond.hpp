@@ -1,8 +1,10 @@
 #pragma once
 
-// A stand-in for motiond's DDS wiring in integration tests: a simulated axis group that runs a
-// loop on its own thread at the configured period and drives MotiondDds exactly as the daemon
-// does (publish every cycle, events, stats; commands arrive through an SPSC queue).
+// A stand-in for motiond's DDS side: a scripted axis group that runs a loop on its own thread at
+// the configured period and drives MotiondDds (publish every cycle, events, stats; commands
+// arrive through an SPSC queue). For motionctl's parsing and the DDS library's transport tests
+// only: its command handling is a script, not motiond's rules (it takes gains under any law,
+// for one); what a command means is tested against motiond itself (motiond_fixture.hpp).
 
 #include <atomic>
 #include <memory>

@@ -323,5 +323,27 @@ TEST(CommandValidation, TheOwnersMotionCheckRefusesWithItsReason) {
   EXPECT_EQ(asked, 2) << "neither a disable nor a command refused earlier is passed on";
 }
 
+// The owner's state check refuses, as a wrong state, what only the owner can judge (set-gains
+// while the law in use has no gains), after every other check.
+TEST(CommandValidation, TheOwnersStateCheckRefusesAsAWrongState) {
+  ValidationContext c = context();
+  int asked = 0;
+  c.state_check = [&asked](const Command& cmd) -> std::string {
+    ++asked;
+    return cmd.kind == CommandKind::kSetGains ? "the law in use takes no gains" : "";
+  };
+  CommandRequest gains = request(CommandKind::kSetGains);
+  gains.axes = {"elbow"};
+  gains.gains = AxisGains{1.0, 0.0, 0.1, 0.0};
+  const Verdict refused = validate_command(gains, c);
+  EXPECT_EQ(refused.reason, RejectReason::kWrongState);
+  EXPECT_EQ(refused.message, "the law in use takes no gains");
+  EXPECT_TRUE(validate_command(request(CommandKind::kDisable), c).accepted());
+  EXPECT_EQ(asked, 2);
+  gains.gains.kp = std::nan("");
+  EXPECT_EQ(reason(gains, c), RejectReason::kNonFinite) << "the field checks come first";
+  EXPECT_EQ(asked, 2);
+}
+
 }  // namespace
 }  // namespace motion::dds
