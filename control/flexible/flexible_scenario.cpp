@@ -97,10 +97,16 @@ ScenarioResult run_scenario(LawKind law_kind, const ScenarioConfig& cfg) {
 
   SensorModel sensors(cfg.sensors);
   FlexibleObserver observer(arm, result.sensors, cfg.control_period_s, cfg.observer_bandwidth_rad_s);
+  // The start error goes only to the sides the sensors give (directly, or through the torque
+  // sensor): a side the observer never corrects keeps whatever error it starts with.
+  const std::uint32_t s = result.sensors;
+  const bool gives_theta = (s & kMotorEncoder) || ((s & kLinkEncoder) && (s & kTorqueSensor));
+  const bool gives_q = (s & kLinkEncoder) || ((s & kMotorEncoder) && (s & kTorqueSensor));
   const Vec2 dq = Vec2::Constant(cfg.observer_start_error_rad);
   const Vec2 dv = Vec2::Constant(cfg.observer_start_error_rad_s);
-  observer.reset(plant.link_position() + dq, plant.link_velocity() + dv, plant.motor_position() + dq,
-                 plant.motor_velocity() + dv);
+  observer.reset(plant.link_position() + (gives_q ? dq : Vec2::Zero()), plant.link_velocity() + (gives_q ? dv : Vec2::Zero()),
+                 plant.motor_position() + (gives_theta ? dq : Vec2::Zero()),
+                 plant.motor_velocity() + (gives_theta ? dv : Vec2::Zero()));
 
   const long cycles = std::lround(cfg.duration_s / cfg.control_period_s);
   FlexibleReference ref;

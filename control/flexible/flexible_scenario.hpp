@@ -32,8 +32,9 @@ struct ScenarioConfig {
   bool measured = false;                 ///< sensors + observer instead of the true state
   SensorSpec sensors{};
   double observer_bandwidth_rad_s = 500.0;
-  /// Measured mode: the observer starts this far off the true state (added to θ̂, q̂ and to
-  /// their rates), to show that it converges; zero = it starts on the arm at rest.
+  /// Measured mode: the observer starts this far off the true state (added to θ̂ and q̂ and to
+  /// their rates, on the sides the sensors give), to show that it converges; zero = it starts on
+  /// the arm at rest.
   double observer_start_error_rad = 0.0;
   double observer_start_error_rad_s = 0.0;
   bool record = false;                   ///< keep the trace for plots
