@@ -18,7 +18,7 @@ foreach(scenario
     Hil.Row5FeedbackStale Hil.Row6ShortLongAndGarbageFrames Hil.Row7ErrorPassiveAndBusOff
     Hil.DcSyncEstimateConverges Hil.CansendByHandGetsTheDeviceType
     HilDaemon.MotiondCspProgramOnCan HilDaemon.MotiondCstComputedTorqueOnCan HilDaemon.Row4MotiondNodeNeverBoots
-    HilDaemon.Row8MotiondKilledDrivesStopOnTheirOwn)
+    HilDaemon.Row8MotiondKilledDrivesStopOnTheirOwn HilDaemon.Row18RealtimeStepsDoNotMoveTheCadence)
   add_test(NAME hil.${scenario}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_result.sh ${hil_out} ${scenario})
   set_tests_properties(hil.${scenario} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm)

@@ -6,8 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <time.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -256,6 +261,107 @@ TEST_F(HilDaemon, Row8MotiondKilledDrivesStopOnTheirOwn) {
     EXPECT_GE(e->t_s - last_hb, 1.0) << "not before the consumer time";
     EXPECT_LT(e->t_s - last_hb, 1.6);
   }
+}
+
+// True only inside the HIL's user-mode Linux VM, whose clocks are its own: CLOCK_REALTIME may
+// be stepped there without touching the host's.
+bool inside_user_mode_linux() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("vendor_id", 0) == 0) return line.find("User Mode Linux") != std::string::npos;
+  }
+  return false;
+}
+
+// Steps the VM's CLOCK_REALTIME by `delta` and undoes what is left on destruction, so that a
+// failing scenario leaves the clock as it found it (less the time that passed).
+class RealtimeSteps {
+ public:
+  ~RealtimeSteps() {
+    if (net_ != 0) step(-net_);
+  }
+  bool step(rt::Nanos delta) {
+    timespec ts{};
+    clock_gettime(CLOCK_REALTIME, &ts);
+    const rt::Nanos t = static_cast<rt::Nanos>(ts.tv_sec) * rt::kNanosPerSecond + ts.tv_nsec + delta;
+    ts.tv_sec = static_cast<time_t>(t / rt::kNanosPerSecond);
+    ts.tv_nsec = static_cast<long>(t % rt::kNanosPerSecond);
+    if (clock_settime(CLOCK_REALTIME, &ts) != 0) return false;
+    net_ += delta;
+    return true;
+  }
+
+ private:
+  rt::Nanos net_ = 0;
+};
+
+// docs/faults.md row 18 on a real kernel: the VM's CLOCK_REALTIME is stepped by +1 h, −2 h and
+// +1 h while motiond runs on the real clock and drives its program over CAN. The loop's deadlines
+// are on CLOCK_MONOTONIC, so its cadence holds: it ends its --duration on time, skips no periods
+// for the steps, raises no fault, and the SYNCs on the wire keep the period once the steps are
+// taken out of candump's (CLOCK_REALTIME) stamps, which show exactly the three steps: the
+// injection was real.
+TEST_F(HilDaemon, Row18RealtimeStepsDoNotMoveTheCadence) {
+  ASSERT_TRUE(inside_user_mode_linux()) << "this scenario steps CLOCK_REALTIME: only inside the HIL's VM";
+  sim({1, 2});
+  DaemonPlan plan;
+  plan.waypoints = {{1.0, -1.0}, {0.0, 0.0}};
+  constexpr double kDurationS = 4.0;
+  constexpr rt::Nanos kStep = 3600 * rt::kNanosPerSecond;
+  auto daemon = start_daemon(plan, {"--duration", "4"}, "motiond");
+  ASSERT_TRUE(wait_ready(10.0)) << read_file(dir_ + "/motiond.log");
+  const rt::Nanos started = rt::monotonic_now();
+  RealtimeSteps steps;
+  for (const rt::Nanos delta : {kStep, -2 * kStep, kStep}) {
+    std::this_thread::sleep_for(500ms);
+    ASSERT_TRUE(steps.step(delta)) << "clock_settime: " << std::strerror(errno);
+  }
+  const int rc = daemon->wait_exit(30.0);
+  const double after_ready_s = rt::to_seconds(rt::monotonic_now() - started);
+  std::printf("%s", read_file(dir_ + "/motiond.log").c_str());
+  ASSERT_EQ(rc, 0) << "a loop on CLOCK_REALTIME would sleep through the −2 h step";
+  const auto s = summary("motiond");
+  EXPECT_EQ(s["faults"].get<int>(), 0);
+  const double period_s = s["period_ns"].get<double>() * 1e-9;
+  const double cycles = s["cycles"].get<double>();
+  // The loop ran its duration as cycles of its own clock.
+  EXPECT_GE(cycles, kDurationS / period_s);
+  // A step seen by the loop would skip an hour's worth of periods (1.8 million), more than the
+  // whole run has; a VM stall skips a few.
+  const double skipped = s["skipped_cycles"].get<double>();
+  EXPECT_LT(skipped, kDurationS / period_s);
+  const auto d = dump();
+  std::vector<double> sync_s;
+  for (const auto& f : d) {
+    if (!f.error && f.id == 0x080) sync_s.push_back(f.t_s);
+  }
+  ASSERT_GT(sync_s.size(), 100u);
+  EXPECT_NEAR(static_cast<double>(sync_s.size()), cycles, 0.02 * cycles) << "one SYNC per cycle";
+  std::vector<long> jumps;
+  double wire_s = 0.0;
+  std::vector<double> periods;
+  for (std::size_t i = 1; i < sync_s.size(); ++i) {
+    const double dt = sync_s[i] - sync_s[i - 1];
+    const long n = std::lround(dt / rt::to_seconds(kStep));
+    if (n != 0) jumps.push_back(n);
+    const double undone = dt - static_cast<double>(n) * rt::to_seconds(kStep);
+    wire_s += undone;
+    periods.push_back(undone);
+  }
+  EXPECT_EQ(jumps, (std::vector<long>{1, -2, 1})) << "candump's stamps show the three steps";
+  std::sort(periods.begin(), periods.end());
+  const double median = periods[periods.size() / 2];
+  EXPECT_NEAR(median, period_s, 0.1 * period_s) << "the SYNCs keep the period";
+  // The time on the wire, steps taken out, is the loop's own account of it: a SYNC per cycle
+  // plus the periods it skipped (after VM stalls), to within 5 %.
+  const double accounted_s = (static_cast<double>(periods.size()) + skipped) * period_s;
+  EXPECT_NEAR(wire_s, accounted_s, 0.05 * accounted_s);
+  // And that clock kept monotonic time: the process ended once that time had passed after READY
+  // (within the start-up and the stop ramp).
+  EXPECT_LT(after_ready_s, accounted_s + 2.0);
+  std::printf("[ figure ] row 18: CLOCK_REALTIME stepped +1 h, -2 h, +1 h: %.0f cycles, %d overruns, %.0f skipped; "
+              "SYNC period median %.3f ms; %.3f s on the wire for %.3f s accounted\n",
+              cycles, s["overruns"].get<int>(), skipped, median * 1e3, wire_s, accounted_s);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// FAULTS.md rows 1, 2, 5, 9, 10, 11, 18, the soft limits and the e-stop, each with its bound in
+// docs/faults.md rows 1, 2, 5, 9, 10, 11, the soft limits and the e-stop, each with its bound in
 // cycles, on the daemon's own cycle (built from a config, as motiond builds it) over the
 // simulated bus and on simulated time. Every cycle's command image is checked to be finite:
 // nothing non-finite ever reaches a drive.
@@ -343,46 +343,6 @@ TEST(FaultMatrix, EStopLatchesUntilAFaultReset) {
   rig.command(GroupCommand::Type::kEnable);
   rig.run(20);
   EXPECT_EQ(rig.state(), GroupState::kEnabled);
-}
-
-/// Row 18: a clock whose CLOCK_REALTIME part is stepped by ±hours while the loop runs. The
-/// loop's deadlines come only from now() (CLOCK_MONOTONIC in production), so the grid of
-/// t_k and every planned wake are exactly those of an unstepped run.
-class SteppedWallClock final : public rt::Clock {
- public:
-  rt::Nanos now() noexcept override { return mono_; }
-  void sleep_until(rt::Nanos deadline) noexcept override {
-    if (deadline > mono_) mono_ = deadline;
-    ++sleeps_;
-    if (sleeps_ % 100 == 0) wall_offset_ += (sleeps_ % 200 == 0 ? -1 : 1) * 3600 * rt::kNanosPerSecond;
-  }
-  rt::Nanos wall() const noexcept { return mono_ + wall_offset_; }
-
- private:
-  rt::Nanos mono_ = 5 * rt::kNanosPerSecond;
-  rt::Nanos wall_offset_ = 0;
-  std::uint64_t sleeps_ = 0;
-};
-
-TEST(FaultMatrix, Row18RealtimeStepsDoNotMoveThePeriod) {
-  SteppedWallClock clock;
-  class Recorder final : public rt::CycleTask {
-   public:
-    bool run_cycle(const rt::CycleTiming& t, rt::PhaseTimes&) noexcept override {
-      if (n < wakes.size()) wakes[n++] = t.planned_wake;
-      return n < wakes.size();
-    }
-    std::array<rt::Nanos, 1000> wakes{};
-    std::size_t n = 0;
-  } task;
-  rt::LoopConfig lc;
-  lc.period_ns = rt::kNanosPerMilli;
-  lc.shift_ns = 200'000;
-  rt::CycleLoop loop(clock, lc, task);
-  loop.run();
-  ASSERT_EQ(task.n, 1000u);
-  for (std::size_t i = 1; i < task.n; ++i) EXPECT_EQ(task.wakes[i] - task.wakes[i - 1], lc.period_ns);
-  EXPECT_EQ(loop.stats().overruns, 0u);
 }
 
 }  // namespace

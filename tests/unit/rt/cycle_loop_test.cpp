@@ -2,6 +2,10 @@
 // policy, clean shutdown. Time is injected through SimClock, so the checks are exact.
 #include <gtest/gtest.h>
 
+#include <time.h>
+
+#include <cstdlib>
+
 #include <thread>
 #include <vector>
 
@@ -179,6 +183,32 @@ TEST(CycleLoop, RequestShutdownFromAnotherThreadEndsTheLoop) {
   t.join();
   EXPECT_TRUE(loop.finished());
   EXPECT_EQ(task.shutdown_cycles, 5);
+}
+
+Nanos read_clock(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<Nanos>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec;
+}
+
+// docs/faults.md row 18, on this machine: the real clock's reading and its sleep are both on
+// CLOCK_MONOTONIC. CLOCK_REALTIME is seconds since 1970, far from the monotonic reading, so a
+// reading of it falls outside the bracket, and a sleep on it to a monotonic deadline returns at
+// once. (Stepping CLOCK_REALTIME under a running motiond is a HIL scenario: inside its VM.)
+TEST(MonotonicClock, ReadsAndSleepsOnClockMonotonicNotRealtime) {
+  MonotonicClock clock;
+  EXPECT_TRUE(clock.is_monotonic());
+  const Nanos before = read_clock(CLOCK_MONOTONIC);
+  const Nanos now = clock.now();
+  const Nanos after = read_clock(CLOCK_MONOTONIC);
+  ASSERT_GT(std::abs(read_clock(CLOCK_REALTIME) - after), kNanosPerSecond) << "the two clocks must differ for this check";
+  EXPECT_GE(now, before);
+  EXPECT_LE(now, after);
+  const Nanos deadline = clock.now() + 5 * kNanosPerMilli;
+  clock.sleep_until(deadline);
+  const Nanos woke = read_clock(CLOCK_MONOTONIC);
+  EXPECT_GE(woke, deadline) << "returned before its monotonic deadline";
+  EXPECT_LT(woke, deadline + kNanosPerSecond);
 }
 
 }  // namespace
