@@ -393,8 +393,12 @@ TEST_F(Hil, Row6ShortLongAndGarbageFrames) {
     EXPECT_TRUE(b->diagnostics(static_cast<std::size_t>(axis)).frame_fault);
     EXPECT_GE(b->diagnostics(static_cast<std::size_t>(axis)).bad_frames, p.frame_error_limit);
   }
+  // first_cycle() is −1 when there was no group stop at all: that must fail, not pass the bound.
   const long stop = m.first_cycle([](const CycleRecord& r) { return r.group_stop; });
-  EXPECT_LE(stop - static_cast<long>(std::min(first0->cycle, first1->cycle)), 1);
+  const long fault = static_cast<long>(std::min(first0->cycle, first1->cycle));
+  ASSERT_GE(stop, 0) << "the frame faults must stop the group";
+  EXPECT_GE(stop - fault, 0);
+  EXPECT_LE(stop - fault, 1);
   std::printf("[ figure ] unknown frames dropped %llu, bad frames %llu + %llu\n",
               static_cast<unsigned long long>(b->unknown_frames()),
               static_cast<unsigned long long>(b->diagnostics(0).bad_frames),
