@@ -3,9 +3,13 @@
 # on vcan0 (one process and one XML per scenario), and reads the results back from files.
 #   run_hil.sh <hil_test binary> <output dir> <timeout s> [gtest filter] [--fixture]
 # Exit status: non-zero on any failure and on a VM that does not finish within the timeout.
-# The emulated kernel's timing is noisy (a loaded host can stall the VM for tens of ms), so a
-# scenario that fails gets one more run in a fresh VM; its first result is kept beside the
-# second (results/<scenario>.first.xml) and both are named in the log.
+# A loaded host can stall the whole VM for tens of ms, which no scenario's bound survives. Each
+# scenario therefore runs beside a probe (vm_init.sh: cyclictest at priority 99) that measures
+# how long the VM stood still. A scenario that fails its first try gets a second one in a fresh
+# VM only when the probe measured a stall of at least one period of the fastest loop (1 ms at
+# the test master's 1 kHz) during it; any other first-try failure fails the run. Both results
+# are kept (results/<scenario>.xml, results/<scenario>.retry.xml), and the report ends with
+# `first try: N of M`, on the console and in figures.txt.
 # With --fixture (the ctest set-up step) it fails only when the VM could not run at all, so that
 # each scenario's own ctest test reports its verdict and check_result.sh reports a VM timeout.
 set -u
@@ -39,28 +43,53 @@ if [ ! -f "$out/done" ]; then
   echo "run_hil: the VM did not finish (exit $vm_rc after at most ${timeout_s}s); see $out/console.log" >&2
   tail -n 20 "$out/console.log" >&2
   echo "timeout" > "$out/vm_status"
+  passed=$(grep -L "<failure" "$out"/results/Hil*.xml 2>/dev/null | wc -l)
+  listed=$("$bin" --gtest_list_tests --gtest_filter="$filter" | grep -c '^  ')
+  echo "first try: $passed of $listed (the VM did not finish)" | tee "$out/figures.txt"
   [ "$fixture" = "--fixture" ] && [ -d "$out/results" ] && exit 0
   exit 1
 fi
 echo "finished" > "$out/vm_status"
-failed=$(grep -l "<failure" "$out"/results/Hil*.xml 2>/dev/null | sed 's#.*/\(Hil[A-Za-z]*\.[A-Za-z0-9_]*\)\.xml$#\1#' | paste -sd: -)
-if [ -n "$failed" ]; then
-  echo "run_hil: retrying in a fresh VM: $failed"
-  run_vm "$out/retry" "$failed"
-  for name in ${failed//:/ }; do
+stall_limit_us=1000
+scenarios=$("$bin" --gtest_list_tests --gtest_filter="$filter" | awk '/^[^ ]/ { suite = $1 } /^  / { print suite $1 }')
+total=0
+first_ok=0
+retry=""
+unexplained=0
+for name in $scenarios; do
+  total=$((total + 1))
+  xml="$out/results/$name.xml"
+  if [ -f "$xml" ] && ! grep -q "<failure" "$xml"; then
+    first_ok=$((first_ok + 1))
+    continue
+  fi
+  stall=$(cat "$out/results/$name.stall_us" 2>/dev/null)
+  if [ -n "$stall" ] && [ "$stall" -ge "$stall_limit_us" ]; then
+    echo "run_hil: $name failed its first try during a VM stall of $(awk -v u="$stall" 'BEGIN { printf "%.1f", u / 1000 }') ms: one more try in a fresh VM"
+    retry="$retry${retry:+:}$name"
+  else
+    echo "run_hil: $name failed its first try without a measured VM stall (longest ${stall:-unmeasured} us, below $stall_limit_us): no retry, the run fails"
+    unexplained=$((unexplained + 1))
+  fi
+done
+retry_failed=0
+if [ -n "$retry" ]; then
+  run_vm "$out/retry" "$retry"
+  [ -f "$out/retry/tests.log" ] && sed 's/^/[retry] /' "$out/retry/tests.log"
+  for name in ${retry//:/ }; do
     if [ -f "$out/retry/results/$name.xml" ]; then
-      mv "$out/results/$name.xml" "$out/results/$name.first.xml"
-      cp "$out/retry/results/$name.xml" "$out/results/$name.xml"
-      grep -q "<failure" "$out/results/$name.xml" && echo "run_hil: $name failed twice" || echo "run_hil: $name passed on its retry"
+      cp "$out/retry/results/$name.xml" "$out/results/$name.retry.xml"
+      cp "$out/retry/results/$name.stall_us" "$out/results/$name.retry.stall_us" 2>/dev/null
+    fi
+    if [ -f "$out/results/$name.retry.xml" ] && ! grep -q "<failure" "$out/results/$name.retry.xml"; then
+      echo "run_hil: $name passed its second try"
+    else
+      echo "run_hil: $name failed its second try too"
+      retry_failed=$((retry_failed + 1))
     fi
   done
-  still=0
-  for f in "$out"/results/Hil*.xml; do
-    case "$f" in *.first.xml) continue ;; esac
-    grep -q "<failure" "$f" && still=1
-  done
-  [ "$still" = 0 ] && echo 0 > "$out/exit_code"
 fi
+first_try="first try: $first_ok of $total"
 # SYNC period jitter from the CSP scenario's candump, beside cyclictest in the same VM.
 dump=$(ls "$out"/Hil.CspTrackingAt1kHz/candump-*.log 2>/dev/null | head -n 1)
 {
@@ -71,9 +100,16 @@ dump=$(ls "$out"/Hil.CspTrackingAt1kHz/candump-*.log 2>/dev/null | head -n 1)
   fi
   grep -h "Max:" "$out/cyclictest.txt" | sed 's/^/cyclictest (same VM): /'
   grep -h "\[ figure \]" "$out/tests.log"
+  [ -f "$out/retry/tests.log" ] && grep -h "\[ figure \]" "$out/retry/tests.log" | sed 's/^/(second try) /'
+  for name in ${retry//:/ }; do
+    echo "retried after a VM stall of $(awk -v u="$(cat "$out/results/$name.stall_us")" 'BEGIN { printf "%.1f", u / 1000 }') ms: $name"
+  done
+  echo "$first_try"
 } > "$out/figures.txt"
 cat "$out/figures.txt"
-rc=$(cat "$out/exit_code" 2>/dev/null || echo 1)
+# Every first-try failure was either retried after a measured stall or fails the run.
+rc=0
+[ "$total" -gt 0 ] && [ "$unexplained" = 0 ] && [ "$retry_failed" = 0 ] || rc=1
 if [ "$rc" != "0" ]; then
   echo "run_hil: HIL tests failed" >&2
   [ "$fixture" = "--fixture" ] && exit 0
