@@ -129,7 +129,7 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c) {
       l.velocity_fault_rad_s = a.velocity_fault_rad_s;
       if (a.can.node_id != 0 && a.can.mode == "csp") gp.modes[i] = drivers::OperatingMode::kCyclicSyncPosition;
       if (a.can.node_id != 0 && a.can.mode == "csv") gp.modes[i] = drivers::OperatingMode::kCyclicSyncVelocity;
-      // The group holds its axes to the same staleness rule as their bus (FAULTS row 5).
+      // The group holds its axes to the same staleness rule as their bus (docs/faults.md row 5).
       for (const auto& b : c.buses) {
         if (std::find(b.axes.begin(), b.axes.end(), a.name) == b.axes.end()) continue;
         gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));

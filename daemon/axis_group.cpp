@@ -368,7 +368,7 @@ void AxisGroup::set_gains(const GroupCommand& c, drivers::EventSink& events) noe
 void AxisGroup::step_jog(const rt::CycleTiming& timing, drivers::EventSink& events) noexcept {
   const double dt = rt::to_seconds(timing.period_ns);
   if (!jog_expired_ && timing.t_k >= jog_deadline_) {
-    // FAULTS.md row 13: the streaming client went quiet; ramp to zero and report.
+    // docs/faults.md row 13: the streaming client went quiet; ramp to zero and report.
     jog_expired_ = true;
     jog_velocity_.fill(0.0);
     events.post(Severity::kWarning, EventCode::kCommandDeadline, -1, rt::to_seconds(timing.t_k - jog_deadline_));

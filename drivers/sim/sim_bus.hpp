@@ -47,7 +47,7 @@ class SimBus final : public Bus {
 
   /// Test and soak hook: the drive of `axis` detects an internal fault now. RT-safe.
   void inject_drive_fault(std::size_t axis) noexcept;
-  /// Fault-injection hooks for tests and the soak tool (FAULTS.md rows 5, 10, 11). RT-safe.
+  /// Fault-injection hooks for tests and the soak tool (docs/faults.md rows 5, 10, 11). RT-safe.
   /// A blocked axis is held by the mechanics (a collision, a seized gear) whatever the drive does.
   void set_blocked(std::size_t axis, bool blocked) noexcept;
   /// The next `cycles` feedback samples of `axis` are not fresh (lost TPDOs).

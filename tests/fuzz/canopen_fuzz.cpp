@@ -1,5 +1,5 @@
 // libFuzzer target: every CANopen decoder of the master and the node, fed arbitrary frames
-// (FAULTS.md row 6). Each input is a stream of 11-byte records: id (2 bytes, little-endian, the
+// (docs/faults.md row 6). Each input is a stream of 11-byte records: id (2 bytes, little-endian, the
 // top bits choosing RTR/error flags), length, 8 data bytes. Invariants: a decoder that accepts
 // a frame agrees with its COB-ID and length; a TPDO that unpacks packs back to the same bytes
 // (one of another length, an error frame or a remote request is refused, its values untouched); the SDO server answers only on

@@ -1,5 +1,5 @@
 // libFuzzer target: the CiA 402 decoders and both state machines, fed arbitrary statusword and
-// controlword streams. Invariants: decode(encode(s)) = s, the masks of FAULTS.md hold for every
+// controlword streams. Invariants: decode(encode(s)) = s, the masks of docs/faults.md hold for every
 // statusword, the master never issues a fault reset on its own, and the drive's statusword
 // always decodes to the state it reports.
 #include <cstddef>

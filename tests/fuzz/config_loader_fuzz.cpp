@@ -1,4 +1,4 @@
-// libFuzzer target: the YAML config loader (FAULTS.md row 14). Any input either loads or is
+// libFuzzer target: the YAML config loader (docs/faults.md row 14). Any input either loads or is
 // rejected with ConfigException carrying located errors; nothing else may escape, crash or
 // trip ASan/UBSan. A config that loads is deterministic (the same text loads to the same
 // canonical hash) and as validated as the schema says.

@@ -1,4 +1,4 @@
-// libFuzzer target: command validation, the gate every network command passes (FAULTS.md rows
+// libFuzzer target: command validation, the gate every network command passes (docs/faults.md rows
 // 11–12). The input is read as a command request field by field — kind, group state, axis
 // names or indices, raw doubles (NaN, Inf and huge values included), bounds, waypoints, a
 // deadline, gains, a law name — and validated against a fixed two-axis context. Invariants:

@@ -1,4 +1,4 @@
-// FAULTS.md row 13: a streaming (jog) client that stops sending. After its deadline the
+// docs/faults.md row 13: a streaming (jog) client that stops sending. After its deadline the
 // reference ramps to zero velocity with the axis's deceleration, the event reports it, and the
 // group stays enabled (a lost stream is not a fault).
 #include <gtest/gtest.h>

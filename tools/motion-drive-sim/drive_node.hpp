@@ -33,7 +33,7 @@ struct PlantParams {
 struct FaultFlags {
   double drift_ppm = 0.0;
   double offset_us = 0.0;
-  bool silent = false;                 ///< never boots, never answers (FAULTS row 4)
+  bool silent = false;                 ///< never boots, never answers (docs/faults.md row 4)
   std::int64_t fault_after_ms = -1;    ///< drive fault with EMCY after this long operational
   bool fault_without_emcy = false;
   std::int64_t heartbeat_stop_after_ms = -1;

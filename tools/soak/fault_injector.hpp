@@ -13,7 +13,7 @@
 
 namespace motion::soak {
 
-/// The faults of FAULTS.md rows 1–13 that the simulated bus can produce.
+/// The faults of docs/faults.md rows 1–13 that the simulated bus can produce.
 enum class FaultKind : std::uint8_t {
   kDriveFault,      ///< rows 1/2: the drive reports Fault
   kStaleFeedback,   ///< row 5: TPDOs lost for 10 cycles

@@ -1,4 +1,4 @@
-// motion-soak: FAULTS.md row 20 as a tool, not a test. Runs the daemon's own cycle, supervisor
+// motion-soak: docs/faults.md row 20 as a tool, not a test. Runs the daemon's own cycle, supervisor
 // and service link on the simulated bus for a bounded wall time, injecting random faults from
 // rows 1–13 (those the simulated bus can produce), and reports injected against logged faults,
 // whether every fault ended in its stop, RSS at start and end, and overruns. Exit 0 only when
@@ -48,7 +48,7 @@ struct Tally {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"motion-soak - bounded run with random faults (FAULTS.md row 20)"};
+  CLI::App app{"motion-soak - bounded run with random faults (docs/faults.md row 20)"};
   double duration_s = 600.0;
   std::uint64_t seed = 1;
   std::string clock_name = "sim";

@@ -37,9 +37,9 @@ motion_test(control_alloc_test LABELS unit
   LIBS motion_control motion_control_io motion_alloc_trap)
 target_compile_definitions(control_alloc_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
-# The tracking study's physics claims (CTC beats PID with an exact model; adaptive and robust
-# beat CTC under a bias; adaptive beats CTC under the modelled coupling), computed from the runs:
-# motion-sim exits non-zero when one fails.
+# The tracking study's claims, computed from the runs: what each law should do with an exact
+# model, inside and beyond the robust law's stated uncertainty class, and under mismatches no
+# regressor represents (coupling 2 -> 1, friction, payload). motion-sim exits non-zero when one fails.
 add_test(NAME motion_sim_tracking_claims COMMAND motion-sim tracking --duration 6)
 set_tests_properties(motion_sim_tracking_claims PROPERTIES LABELS "unit;sim")
 add_dependencies(motion_suites motion-sim)

@@ -1,4 +1,4 @@
-// FAULTS.md row 17: an event storm never blocks the RT side, faults keep their reserved room,
+// docs/faults.md row 17: an event storm never blocks the RT side, faults keep their reserved room,
 // and the sequence numbers the reader sees have no gaps.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// FAULTS.md row 11, controller side: a law that returns NaN never gets it to a drive; the group
+// docs/faults.md row 11, controller side: a law that returns NaN never gets it to a drive; the group
 // stops in the same cycle.
 #include <gtest/gtest.h>
 

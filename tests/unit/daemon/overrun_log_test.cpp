@@ -1,6 +1,6 @@
-// FAULTS row 9 on the non-RT side: an overrunning loop's warnings are summed up in the log (how
-// many, the longest streak, the worst lateness) while every single one still reaches the event
-// consumers. The real cycle and loop on simulated time, with cycles made late by a known amount.
+// docs/faults.md row 9 on the non-RT side: an overrunning loop's warnings are summed up in the
+// log (how many, the longest streak, the worst lateness) while every single one still reaches
+// the event consumers. The real cycle and loop on simulated time, with cycles made late by a known amount.
 #include <gtest/gtest.h>
 
 #include <spdlog/sinks/ostream_sink.h>
