@@ -9,3 +9,8 @@ target_compile_definitions(kinematics_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_
   MOTION_KIN_PATH="$<TARGET_FILE:motion-kin>")
 add_dependencies(kinematics_test motion-kin)
 
+# The delta study's physics claims (CTC beats PID with the exact model; adaptive and robust beat
+# CTC under noise and bias; robust stays within its ultimate bound under coupling; the report's
+# simplified model costs CTC), computed from the runs: motion-sim exits non-zero when one fails.
+add_test(NAME motion_sim_delta_claims COMMAND motion-sim delta)
+set_tests_properties(motion_sim_delta_claims PROPERTIES LABELS "study;sim" TIMEOUT 600)
