@@ -47,3 +47,10 @@ add_dependencies(motion_suites motion-sim)
 motion_test(environment_test LABELS unit
   SOURCES contact_plane_test.cpp
   LIBS motion_control)
+
+# Task space and interaction: serial kinematics, the Cartesian impedance law in closed loop on
+# the UR5, the step-response fit the free-space checks use, and the allocation trap around them.
+motion_test(impedance_test LABELS unit
+  SOURCES serial_kinematics_test.cpp ur5_fixture.cpp chain_fixtures.cpp
+  LIBS motion_control motion_control_io)
+target_compile_definitions(impedance_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
