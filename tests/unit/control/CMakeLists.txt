@@ -45,7 +45,7 @@ set_tests_properties(motion_sim_tracking_claims PROPERTIES LABELS "unit;sim")
 add_dependencies(motion_suites motion-sim)
 
 motion_test(environment_test LABELS unit
-  SOURCES contact_plane_test.cpp
+  SOURCES contact_plane_test.cpp environment_test.cpp force_torque_sensor_test.cpp contact_plant_test.cpp
   LIBS motion_control)
 
 # Task space and interaction: serial kinematics, the Cartesian impedance law in closed loop on
