@@ -41,11 +41,22 @@ struct AxisCommand {
   double target_torque_nm = 0.0;   ///< 6071h (CST), or torque offset in CSP/CSV
 };
 
+/// A 6-axis force/torque sensor's sample (an F/T slave's inputs), sensor axes, torque about
+/// the sensor's origin.
+struct WrenchFeedback {
+  std::array<double, 3> force_n{};
+  std::array<double, 3> torque_nm{};
+  rt::Nanos sample_time_ns = 0;
+  bool saturated = false;  ///< a gauge hit its range in this sample
+  bool fresh = false;      ///< true only when the bus has a sensor and sampled it this cycle
+};
+
 /// The fixed image a bus exchanges with the cycle each period, as an EtherCAT master does.
 struct ProcessImage {
   std::size_t axis_count = 0;
   std::array<AxisFeedback, kMaxAxes> feedback{};
   std::array<AxisCommand, kMaxAxes> command{};
+  WrenchFeedback wrench{};  ///< the bus's force/torque sensor, if it has one
 };
 
 }  // namespace motion::drivers

@@ -23,11 +23,34 @@ SimBus::SimBus(const SimBusParams& params, std::unique_ptr<control::Plant> plant
   qd_.setZero(n);
 }
 
+SimBus::SimBus(const SimBusParams& params, std::unique_ptr<control::ContactPlant> plant, SimForceSensor sensor)
+    : SimBus(params, std::unique_ptr<control::Plant>(plant.release())) {
+  contact_ = static_cast<control::ContactPlant*>(plant_.get());
+  force_sensor_ = std::move(sensor);
+  if (force_sensor_.sensor && !force_sensor_.tool_in_sensor.matrix().allFinite()) {
+    throw std::invalid_argument("sim bus '" + params_.name + "': the force sensor's tool frame is not finite");
+  }
+}
+
+control::Wrench SimBus::true_sensor_wrench() const noexcept {
+  const control::TaskPose& tool = contact_->tool_pose();
+  Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();
+  tool_pose.linear() = tool.rotation;
+  tool_pose.translation() = tool.position_m;
+  return control::wrench_in_frame(contact_->contact().force_n, tool.position_m,
+                                  tool_pose * force_sensor_.tool_in_sensor.inverse());
+}
+
+void SimBus::tare_force_sensor(std::uint32_t samples) noexcept {
+  if (force_sensor_.sensor) force_sensor_.sensor->tare(samples);
+}
+
 void SimBus::activate() {
   const auto n = static_cast<Eigen::Index>(params_.axis_count);
   for (Eigen::Index i = 0; i < n; ++i) q_[i] = params_.axes[i].initial_position_rad;
   qd_.setZero(n);
   plant_->reset(q_, qd_);
+  if (force_sensor_.sensor) force_sensor_.sensor->reset(true_sensor_wrench());
   for (std::size_t i = 0; i < params_.axis_count; ++i) {
     drives_[i] = cia402::DeviceStateMachine{};
     drives_[i].power_up_done();
@@ -106,6 +129,17 @@ BusStatus SimBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink&) noexce
       fb.position_rad = std::numeric_limits<double>::quiet_NaN();
       fb.velocity_rad_s = std::numeric_limits<double>::quiet_NaN();
     }
+  }
+  image.wrench.fresh = false;
+  if (force_sensor_.sensor) {
+    const control::ForceTorqueReading& r = force_sensor_.sensor->sample(true_sensor_wrench());
+    for (int i = 0; i < 3; ++i) {
+      image.wrench.force_n[static_cast<std::size_t>(i)] = r.wrench.force_n[i];
+      image.wrench.torque_nm[static_cast<std::size_t>(i)] = r.wrench.torque_nm[i];
+    }
+    image.wrench.saturated = r.saturated;
+    image.wrench.sample_time_ns = t_k;
+    image.wrench.fresh = true;
   }
   return BusStatus::kOk;
 }

@@ -4,6 +4,8 @@
 #include <memory>
 #include <string>
 
+#include "control/environment/force_torque_sensor.hpp"
+#include "control/plants/contact_plant.hpp"
 #include "control/plants/plant.hpp"
 #include "drivers/bus.hpp"
 #include "drivers/cia402/device_state_machine.hpp"
@@ -30,6 +32,14 @@ struct SimBusParams {
   std::size_t axis_count = 0;
 };
 
+/// A force/torque sensor on a simulated bus: between the flange and the tool of the bus's
+/// ContactPlant, which tells it the contact force on the tool point. The sensor is built with
+/// the bus period as its sample period (receive() samples it once per cycle).
+struct SimForceSensor {
+  std::unique_ptr<control::ForceTorqueSensor> sensor;
+  Eigen::Isometry3d tool_in_sensor = Eigen::Isometry3d::Identity();  ///< the tool frame in the sensor's frame
+};
+
 /// A simulated bus: one plant for all its axes (they are coupled through M(q) and C(q, q̇)),
 /// one CiA 402 drive per axis. receive(t_k) advances the plant to t_k under the torques held
 /// since the last transmit (zero-order hold) and samples the encoders; transmit() applies the
@@ -37,6 +47,9 @@ struct SimBusParams {
 class SimBus final : public Bus {
  public:
   SimBus(const SimBusParams& params, std::unique_ptr<control::Plant> plant);
+  /// A bus whose plant touches an environment, optionally with a force/torque sensor that
+  /// receive() samples each cycle into image.wrench (sensor axes, about its origin).
+  SimBus(const SimBusParams& params, std::unique_ptr<control::ContactPlant> plant, SimForceSensor sensor);
 
   const std::string& name() const noexcept override { return params_.name; }
   std::size_t axis_count() const noexcept override { return params_.axis_count; }
@@ -57,13 +70,21 @@ class SimBus final : public Bus {
   /// From now on `axis`'s encoder reads `offset_rad` more than the truth (a slipped encoder).
   void add_encoder_offset(std::size_t axis, double offset_rad) noexcept;
   const control::Plant& plant() const noexcept { return *plant_; }
+  /// The contact on the tool (the simulation's truth), or nullptr without an environment.
+  const control::EnvironmentContact* contact() const noexcept { return contact_ ? &contact_->contact() : nullptr; }
+  /// The force/torque sensor's tare command: the mean of its next `samples` readings becomes
+  /// their zero. RT-safe.
+  void tare_force_sensor(std::uint32_t samples = 1) noexcept;
 
  private:
   double quantize(std::size_t axis, double position_rad) const noexcept;
   void advance_plant(double dt_s) noexcept;
+  control::Wrench true_sensor_wrench() const noexcept;
 
   SimBusParams params_;
   std::unique_ptr<control::Plant> plant_;
+  control::ContactPlant* contact_ = nullptr;  ///< plant_ itself when it has an environment
+  SimForceSensor force_sensor_;
   std::array<cia402::DeviceStateMachine, kMaxAxes> drives_{};
   std::array<AxisCommand, kMaxAxes> held_{};     ///< targets held between transmits
   std::array<double, kMaxAxes> applied_nm_{};    ///< torque the drive applies (after its clip)

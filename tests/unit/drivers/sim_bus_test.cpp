@@ -5,7 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "control/kinematics/serial_kinematics.hpp"
+#include "control/models/chain_dynamics.hpp"
 #include "control/models/two_link_arm.hpp"
+#include "control/models/two_link_chain.hpp"
+#include "control/plants/chain_plant.hpp"
 #include "control/plants/rigid_plant.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "drivers/sim/sim_bus.hpp"
@@ -125,6 +129,81 @@ TEST(SimBus, InjectedFaultGoesThroughFaultReactionToFault) {
   f.cycle();
   EXPECT_EQ(f.state(1), cia402::DriveState::kFault);
   EXPECT_EQ(f.state(0), cia402::DriveState::kSwitchOnDisabled);
+}
+
+
+// The 2-link arm's tool (the end of link 2) pressed on a floor: the sensor in the image reads
+// the floor's force, in the sensor's axes, as the statics of the pushing torque say.
+TEST(SimBus, ForceSensorReadsTheContactWithItsEnvironment) {
+  control::SerialKinematicsConfig kc;
+  kc.task_dim = 3;
+  kc.tool.translation() = control::Vec3(0.5, 0.0, 0.0);
+  control::SerialKinematics tip(control::two_link_chain(), kc);
+  control::JointVector q0(2);
+  q0 << -0.4, 0.9;
+  control::TaskPose start;
+  tip.forward(q0, start);
+  control::ContactPlaneParams floor;
+  floor.point_m = start.position_m;  // touching, no force yet
+  floor.normal = control::Vec3::UnitY();
+  floor.stiffness_n_m = 2e4;
+  floor.damping_n_s_m = 100.0;
+  floor.friction_coefficient = 0.5;
+  floor.friction_velocity_m_s = 0.05;
+  control::Environment env;
+  env.add(floor);
+  auto plant = std::make_unique<control::ContactPlant>(
+      std::make_unique<control::ChainPlant>(control::two_link_chain(), control::JointFriction{}),
+      std::make_unique<control::SerialKinematics>(control::two_link_chain(), kc), env);
+  control::ForceTorqueSensorParams sp;
+  sp.force_bias_n = control::Vec3(0.5, -1.0, 0.2);
+  SimForceSensor sensor{std::make_unique<control::ForceTorqueSensor>(sp, 1e-3), Eigen::Isometry3d::Identity()};
+  SimBusParams p;
+  p.axis_count = 2;
+  p.axes[0].initial_position_rad = q0[0];
+  p.axes[1].initial_position_rad = q0[1];
+  SimBus bus(p, std::move(plant), std::move(sensor));
+  bus.activate();
+  ProcessImage image;
+  NullSink sink;
+  rt::Nanos t = 0;
+  bus.receive(t, image, sink);
+  EXPECT_TRUE(image.wrench.fresh);
+  EXPECT_NEAR(image.wrench.force_n[0], sp.force_bias_n.x(), 1e-12);  // untared: the bias
+  bus.tare_force_sensor();
+
+  // Hold gravity and push down with 20 N: τ = g(q) − Jᵀ F, F = (0, 20, 0) the floor's reply.
+  control::ChainDynamics dyn(control::two_link_chain());
+  control::JointVector g(2), tau(2);
+  control::TaskJacobian j;
+  const control::Vec3 reply(0.0, 20.0, 0.0);
+  for (int k = 0; k < 1500; ++k) {
+    const control::JointVector& q = bus.plant().position();
+    dyn.gravity(q, g);
+    tip.jacobian(q, j);
+    tau = g - j.transpose() * reply;
+    for (std::size_t i = 0; i < 2; ++i) {
+      image.command[i].mode = OperatingMode::kCyclicSyncTorque;
+      image.command[i].target_torque_nm = tau[static_cast<Eigen::Index>(i)];
+      image.command[i].controlword =
+          cia402::next_controlword(cia402::decode_state(image.feedback[i].statusword), cia402::Goal::kEnabled);
+    }
+    bus.transmit(t, image, sink);
+    t += rt::kNanosPerMilli;
+    bus.receive(t, image, sink);
+  }
+  if (const control::EnvironmentContact* contact = bus.contact()) {
+    EXPECT_TRUE(contact->in_contact());
+    EXPECT_LT((contact->force_n - reply).norm(), 1e-3 * reply.norm());
+  } else {
+    FAIL() << "a bus with an environment reports its contact";
+  }
+  control::TaskPose now;
+  tip.forward(bus.plant().position(), now);
+  const control::Vec3 sensed(image.wrench.force_n[0], image.wrench.force_n[1], image.wrench.force_n[2]);
+  EXPECT_LT((now.rotation * sensed - reply).norm(), 1e-3 * reply.norm());  // sensor axes → base
+  EXPECT_EQ(image.wrench.sample_time_ns, t);
+  EXPECT_FALSE(image.wrench.saturated);
 }
 
 }  // namespace
