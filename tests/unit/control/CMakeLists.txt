@@ -51,6 +51,8 @@ motion_test(environment_test LABELS unit
 # Task space and interaction: serial kinematics, the Cartesian impedance law in closed loop on
 # the UR5, the step-response fit the free-space checks use, and the allocation trap around them.
 motion_test(impedance_test LABELS unit
-  SOURCES serial_kinematics_test.cpp ur5_fixture.cpp chain_fixtures.cpp
-  LIBS motion_control motion_control_io)
+  SOURCES serial_kinematics_test.cpp cartesian_impedance_test.cpp second_order_fit_test.cpp sampled_gain_limit_test.cpp
+          impedance_alloc_test.cpp impedance_harness.cpp ur5_fixture.cpp chain_fixtures.cpp
+  LIBS motion_control motion_control_io motion_drivers motion_alloc_trap)
 target_compile_definitions(impedance_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
