@@ -19,9 +19,9 @@ ForceLoopConfig force_loop_config(const ImpedanceConfig& c) {
   return f;
 }
 
-bool reference_finite(const TaskReference& r) noexcept {
-  return r.pose.position_m.allFinite() && r.pose.rotation.allFinite() && r.velocity.allFinite() &&
-         r.acceleration.allFinite();
+bool reference_usable(const TaskReference& r, Eigen::Index task_dim) noexcept {
+  return r.velocity.size() == task_dim && r.acceleration.size() == task_dim && r.pose.position_m.allFinite() &&
+         r.pose.rotation.allFinite() && r.velocity.allFinite() && r.acceleration.allFinite();
 }
 
 }  // namespace
@@ -91,8 +91,9 @@ LawStatus CartesianImpedance::update(const JointReference& reference, const Join
 LawStatus CartesianImpedance::update(const TaskReference& ref, const TaskVector& wrench, const JointState& state,
                                      double dt_s, JointVector& tau) noexcept {
   const bool measured = config_.wrench_source == WrenchSource::kMeasured;
-  if (!reference_finite(ref) || !state.position.allFinite() || !state.velocity.allFinite() ||
-      (measured && !wrench.allFinite()) || !posture_.allFinite()) {
+  if (!reference_usable(ref, m_) || state.position.size() != n_ || state.velocity.size() != n_ ||
+      !state.position.allFinite() || !state.velocity.allFinite() || posture_.size() != n_ || !posture_.allFinite() ||
+      (measured && (wrench.size() != m_ || !wrench.allFinite()))) {
     return fail(tau);
   }
   const JointVector& q = state.position;

@@ -86,6 +86,7 @@ class CartesianImpedance final : public Controller {
 
   /// The task-space cycle: reference, the measured wrench at the tool (base frame, the
   /// environment's force and torque on the tool; ignored when kUnmeasured), and the state.
+  /// Inputs of the wrong size or not finite give zero torque and kNonFinite.
   LawStatus update(const TaskReference& reference, const TaskVector& wrench_n, const JointState& state, double dt_s,
                    JointVector& tau_nm) noexcept;
 
@@ -97,7 +98,7 @@ class CartesianImpedance final : public Controller {
 
   /// The F/T reading for the joint-space form of update(). RT-safe.
   void set_measured_wrench(const TaskVector& wrench_n) noexcept { wrench_ = wrench_n; }
-  /// Joint posture for the nullspace term (task-space form). RT-safe.
+  /// Joint posture (dof() entries) for the nullspace term (task-space form). RT-safe.
   void set_posture(const JointVector& q) noexcept { posture_ = q; }
 
   /// New K_d and B_d for one axis, reached over gain_ramp_s. Refused (nothing changes) when
