@@ -6,6 +6,7 @@
 
 #include "tools/motion-sim/delta_command.hpp"
 #include "tools/motion-sim/flexible_command.hpp"
+#include "tools/motion-sim/impedance_command.hpp"
 #include "tools/motion-sim/tracking_command.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   add_tracking_command(app);
   add_flexible_command(app);
   add_delta_command(app);
+  add_impedance_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,5 +45,19 @@ set_tests_properties(motion_sim_tracking_claims PROPERTIES LABELS "unit;sim")
 add_dependencies(motion_suites motion-sim)
 
 motion_test(environment_test LABELS unit
-  SOURCES contact_plane_test.cpp
+  SOURCES contact_plane_test.cpp environment_test.cpp force_torque_sensor_test.cpp contact_plant_test.cpp
   LIBS motion_control)
+
+# Task space and interaction: serial kinematics, the Cartesian impedance law in closed loop on
+# the UR5, the step-response fit the free-space checks use, and the allocation trap around them.
+motion_test(impedance_test LABELS unit
+  SOURCES serial_kinematics_test.cpp cartesian_impedance_test.cpp second_order_fit_test.cpp sampled_gain_limit_test.cpp
+          impedance_alloc_test.cpp impedance_harness.cpp ur5_fixture.cpp chain_fixtures.cpp
+  LIBS motion_control motion_control_io motion_drivers motion_alloc_trap)
+target_compile_definitions(impedance_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+# The impedance study's checks (the target second-order system, the series-spring force, the
+# force loop with and without unmodelled friction, the sensorless case that should lose),
+# computed from its runs: motion-sim exits non-zero when one fails.
+add_test(NAME motion_sim_impedance_claims COMMAND motion-sim impedance)
+set_tests_properties(motion_sim_impedance_claims PROPERTIES LABELS "study;sim" TIMEOUT 300)
