@@ -1,4 +1,5 @@
 add_subdirectory(motion-sim)
+add_subdirectory(motion-ident)
 add_subdirectory(bench)
 add_subdirectory(motionctl)
 add_subdirectory(dds_bench)

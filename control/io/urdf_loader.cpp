@@ -66,6 +66,22 @@ class Walker {
     return out;
   }
 
+  /// <dynamics friction damping>: Coulomb and viscous friction, both non-negative.
+  FrictionParams joint_friction(const urdf::JointDynamics& dynamics, const std::string& joint) const {
+    if (!std::isfinite(dynamics.friction) || dynamics.friction < 0.0 || !std::isfinite(dynamics.damping) ||
+        dynamics.damping < 0.0) {
+      std::ostringstream os;
+      os << source_ << ": joint '" << joint << "': <dynamics> friction and damping must be non-negative (friction="
+         << dynamics.friction << " damping=" << dynamics.damping << ")";
+      throw ModelError(os.str());
+    }
+    FrictionParams f;
+    f.coulomb_nm = dynamics.friction;
+    f.static_nm = dynamics.friction;  // no Stribeck bump: URDF gives none
+    f.viscous_nm_s = dynamics.damping;
+    return f;
+  }
+
   bool has_movable_descendant(const urdf::Link& link) const {
     for (const auto& joint : link.child_joints) {
       if (joint->type != urdf::Joint::FIXED) return true;
@@ -118,7 +134,12 @@ class Walker {
           if (joint->limits) {
             spec.effort_limit = joint->limits->effort;
             spec.velocity_limit = joint->limits->velocity;
+            if (joint->type != urdf::Joint::CONTINUOUS) {
+              spec.position_lower = joint->limits->lower;
+              spec.position_upper = joint->limits->upper;
+            }
           }
+          if (joint->dynamics) spec.friction = joint_friction(*joint->dynamics, joint->name);
           joints_.push_back(spec);
           visit(*child, Eigen::Isometry3d::Identity(), static_cast<int>(joints_.size() - 1));
           break;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "control/models/friction.hpp"
 #include "control/models/spatial.hpp"
 #include "control/types.hpp"
 
@@ -39,6 +40,12 @@ struct ChainJointSpec {
   double armature_kgm2 = 0.0;   ///< reflected rotor inertia on the joint (adds to M's diagonal)
   double effort_limit = 0.0;    ///< N m or N; 0 = not given
   double velocity_limit = 0.0;  ///< rad/s or m/s; 0 = not given
+  /// Position range (URDF <limit lower upper>); lower ≥ upper means not given (continuous).
+  double position_lower = 0.0;
+  double position_upper = 0.0;
+  /// Joint friction (URDF <dynamics friction damping>: Coulomb and viscous). The chain's
+  /// dynamics never apply it; plants and feedforward that model friction read it from here.
+  FrictionParams friction;
 };
 
 /// A serial chain of rigid bodies on a fixed base: the constant part of the Model/Data split.

@@ -1,0 +1,113 @@
+#include "control/identification/identification_samples.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/identification/zero_phase_filter.hpp"
+
+namespace motion::ident {
+
+namespace {
+
+struct Segment {
+  Eigen::Index begin, end;  // [begin, end) rows of the recording
+};
+
+/// τ at the position instants: a half-cycle shift by linear interpolation inside the segment.
+Eigen::MatrixXd aligned_torque(const Recording& r, const Segment& s) {
+  const Eigen::Index n = s.end - s.begin;
+  const Eigen::MatrixXd raw = r.torque_nm.middleRows(s.begin, n);
+  Eigen::MatrixXd out(n, raw.cols());
+  for (Eigen::Index k = 0; k < n; ++k) {
+    // Commanded: τ_k stands for t_k + T/2, so t_k lies halfway between τ_{k−1} and τ_k.
+    // Measured: τ_k stands for t_k − T/2, so t_k lies halfway between τ_k and τ_{k+1}.
+    const Eigen::Index other = r.torque_timing == TorqueTiming::kCommanded ? std::max<Eigen::Index>(k - 1, 0)
+                                                                            : std::min<Eigen::Index>(k + 1, n - 1);
+    out.row(k) = 0.5 * (raw.row(k) + raw.row(other));
+  }
+  return out;
+}
+
+}  // namespace
+
+IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o, SampleReport& report) {
+  const Eigen::Index rows = r.rows();
+  const Eigen::Index n = r.position_rad.cols();
+  if (r.torque_nm.rows() != rows || r.torque_nm.cols() != n || static_cast<Eigen::Index>(r.cycle.size()) != rows ||
+      static_cast<Eigen::Index>(r.enabled.size()) != rows) {
+    throw std::invalid_argument("recording: columns of different lengths");
+  }
+  if (o.decimation < 1) throw std::invalid_argument("samples: decimation must be at least 1");
+  const ZeroPhaseLowPass filter(o.cutoff_hz, 1.0 / r.period_s);
+  const Eigen::Index edge = filter.settling_samples();
+
+  report = SampleReport{};
+  std::vector<Segment> segments;
+  Eigen::Index start = -1;
+  const auto close = [&](Eigen::Index end) {
+    if (start < 0) return;
+    if (end - start > 2 * edge + 2) {
+      segments.push_back({start, end});
+    } else {
+      ++report.short_segments;
+    }
+    start = -1;
+  };
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const bool finite = r.position_rad.row(k).allFinite() && r.torque_nm.row(k).allFinite();
+    if (!finite) report.nan_cycles.push_back(r.cycle[static_cast<std::size_t>(k)]);
+    if (finite && !r.enabled[static_cast<std::size_t>(k)]) ++report.disabled_rows;
+    const bool usable = finite && r.enabled[static_cast<std::size_t>(k)];
+    const bool continues = start >= 0 && r.cycle[static_cast<std::size_t>(k)] == r.cycle[static_cast<std::size_t>(k - 1)] + 1;
+    if (!usable || (start >= 0 && !continues)) close(k);
+    if (usable && start < 0) start = k;
+  }
+  close(rows);
+  report.segments = segments.size();
+
+  IdentificationSamples out;
+  std::vector<Eigen::MatrixXd> q_parts, qd_parts, qdd_parts, tau_parts;
+  Eigen::Index total = 0;
+  for (const Segment& s : segments) {
+    Eigen::MatrixXd q = r.position_rad.middleRows(s.begin, s.end - s.begin);
+    Eigen::MatrixXd tau = aligned_torque(r, s);
+    filter.apply(q);
+    filter.apply(tau);
+    Eigen::MatrixXd qd, qdd;
+    central_derivatives(q, r.period_s, qd, qdd);
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index k = edge; k < q.rows() - edge; k += o.decimation) keep.push_back(k);
+    const auto m = static_cast<Eigen::Index>(keep.size());
+    Eigen::MatrixXd qk(m, n), qdk(m, n), qddk(m, n), tauk(m, n);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::Index k = keep[static_cast<std::size_t>(i)];
+      qk.row(i) = q.row(k);
+      qdk.row(i) = qd.row(k);
+      qddk.row(i) = qdd.row(k);
+      tauk.row(i) = tau.row(k);
+      out.cycle.push_back(r.cycle[static_cast<std::size_t>(s.begin + k)]);
+    }
+    q_parts.push_back(qk);
+    qd_parts.push_back(qdk);
+    qdd_parts.push_back(qddk);
+    tau_parts.push_back(tauk);
+    total += m;
+  }
+  const auto stack = [&](const std::vector<Eigen::MatrixXd>& parts) {
+    Eigen::MatrixXd all(total, n);
+    Eigen::Index at = 0;
+    for (const auto& p : parts) {
+      all.middleRows(at, p.rows()) = p;
+      at += p.rows();
+    }
+    return all;
+  };
+  out.q = stack(q_parts);
+  out.qd = stack(qd_parts);
+  out.qdd = stack(qdd_parts);
+  out.tau = stack(tau_parts);
+  return out;
+}
+
+}  // namespace motion::ident

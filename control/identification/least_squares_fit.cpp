@@ -1,0 +1,100 @@
+#include "control/identification/least_squares_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "control/identification/identification_error.hpp"
+
+namespace motion::ident {
+
+Eigen::MatrixXd stacked_base_regressor(ChainRegressor& regressor, const BaseParameters& base,
+                                       const IdentificationSamples& s) {
+  const Eigen::Index n = regressor.dof();
+  Eigen::MatrixXd y_full(n, regressor.parameters());
+  Eigen::MatrixXd y(s.rows() * n, base.size());
+  for (Eigen::Index k = 0; k < s.rows(); ++k) {
+    const control::JointVector q = s.q.row(k).transpose(), qd = s.qd.row(k).transpose(), qdd = s.qdd.row(k).transpose();
+    regressor.compute(q, qd, qdd, y_full);
+    y.middleRows(k * n, n) = base.select(y_full);
+  }
+  return y;
+}
+
+double scaled_condition_number(const Eigen::MatrixXd& y) {
+  Eigen::MatrixXd scaled = y;
+  for (Eigen::Index c = 0; c < y.cols(); ++c) {
+    const double norm = y.col(c).norm();
+    if (!(norm > 0.0)) return std::numeric_limits<double>::infinity();
+    scaled.col(c) /= norm;
+  }
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled);
+  const auto& sv = svd.singularValues();
+  return sv[sv.size() - 1] > 0.0 ? sv[0] / sv[sv.size() - 1] : std::numeric_limits<double>::infinity();
+}
+
+BaseEstimate fit_base_parameters(ChainRegressor& regressor, const BaseParameters& base,
+                                 const IdentificationSamples& s, const FitOptions& o) {
+  const Eigen::Index n = regressor.dof();
+  const Eigen::Index r = base.size();
+  const Eigen::Index equations = s.rows() * n;
+  char text[256];
+  if (s.rows() == 0 || equations < static_cast<Eigen::Index>(o.min_rows_per_parameter) * r) {
+    const double cond = s.rows() == 0 ? std::numeric_limits<double>::infinity()
+                                      : scaled_condition_number(stacked_base_regressor(regressor, base, s));
+    std::snprintf(text, sizeof text,
+                  "recording too short: %lld equations for %lld base parameters (at least %d each); regressor condition number %.4g",
+                  static_cast<long long>(equations), static_cast<long long>(r), o.min_rows_per_parameter, cond);
+    throw IdentificationError(text);
+  }
+  const Eigen::MatrixXd y = stacked_base_regressor(regressor, base, s);
+  const double cond = scaled_condition_number(y);
+  if (!(cond <= o.max_condition)) {
+    std::snprintf(text, sizeof text,
+                  "recording too poorly excited: regressor condition number %.4g exceeds %.4g (every base parameter must be excited)",
+                  cond, o.max_condition);
+    throw IdentificationError(text);
+  }
+  Eigen::VectorXd tau(equations);
+  for (Eigen::Index k = 0; k < s.rows(); ++k) tau.segment(k * n, n) = s.tau.row(k).transpose();
+
+  // Pass 1: ordinary least squares for each joint's residual level.
+  const Eigen::VectorXd ols = y.colPivHouseholderQr().solve(tau);
+  const Eigen::VectorXd residual = tau - y * ols;
+  control::JointVector sigma(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double ss = 0.0, level = 0.0;
+    for (Eigen::Index k = 0; k < s.rows(); ++k) {
+      ss += residual[k * n + j] * residual[k * n + j];
+      level += tau[k * n + j] * tau[k * n + j];
+    }
+    const double dof_share = static_cast<double>(s.rows()) - static_cast<double>(r) / static_cast<double>(n);
+    // Noise-free data leave only round-off; a floor keeps the weights finite.
+    sigma[j] = std::max(std::sqrt(ss / std::max(dof_share, 1.0)), 1e-9 * std::sqrt(level / static_cast<double>(s.rows())) + 1e-12);
+  }
+  // Pass 2: rows scaled by 1/σ_j.
+  Eigen::MatrixXd yw = y;
+  Eigen::VectorXd tw = tau;
+  for (Eigen::Index k = 0; k < s.rows(); ++k) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      yw.row(k * n + j) /= sigma[j];
+      tw[k * n + j] /= sigma[j];
+    }
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(yw);
+  BaseEstimate e;
+  e.base = qr.solve(tw);
+  const double chi2 = (tw - yw * e.base).squaredNorm() / static_cast<double>(std::max<Eigen::Index>(equations - r, 1));
+  e.information = yw.transpose() * yw / chi2;
+  e.covariance = e.information.inverse();
+  e.sigma_nm = sigma * std::sqrt(chi2);
+  e.condition_number = cond;
+  e.equations = equations;
+  return e;
+}
+
+}  // namespace motion::ident

@@ -1,0 +1,166 @@
+// From a recording to base parameters: the zero-phase filter against its closed form, NaN
+// samples reported by cycle and kept out, the torque's half-cycle alignment, and refusals of
+// data that cannot identify the model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "control/identification/fourier_excitation.hpp"
+#include "control/identification/identification_error.hpp"
+#include "control/identification/least_squares_fit.hpp"
+#include "control/identification/physical_parameters.hpp"
+#include "control/identification/zero_phase_filter.hpp"
+#include "control/models/rnea.hpp"
+#include "random_chain.hpp"
+
+namespace motion::ident {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(ZeroPhaseLowPass, HasNoLagAndTheButterworthGainSquared) {
+  const double fs = 1000.0, fc = 20.0;
+  const ZeroPhaseLowPass filter(fc, fs);
+  for (double f : {2.0, 20.0, 60.0}) {
+    const Eigen::Index n = 8000;
+    Eigen::MatrixXd x(n, 1);
+    for (Eigen::Index k = 0; k < n; ++k) x(k, 0) = std::sin(2.0 * kPi * f * static_cast<double>(k) / fs);
+    const Eigen::MatrixXd in = x;
+    filter.apply(x);
+    // Away from the ends the output is the input times |H|² = 1/(1 + (f/fc)⁴) (pre-warped
+    // bilinear Butterworth: exact in tan(πf/fs)), in phase.
+    const double ratio = std::tan(kPi * f / fs) / std::tan(kPi * fc / fs);
+    const double gain = 1.0 / (1.0 + std::pow(ratio, 4));
+    double worst = 0.0;
+    for (Eigen::Index k = 2000; k < 6000; ++k) worst = std::max(worst, std::abs(x(k, 0) - gain * in(k, 0)));
+    EXPECT_LT(worst, 1e-6) << f << " Hz";
+  }
+}
+
+// A single joint (a pendulum with friction) recorded through a zero-order hold at 1 kHz.
+struct Pendulum {
+  control::ChainModel model = [] {
+    control::ChainJointSpec s;
+    s.name = "j1";
+    s.link_name = "l1";
+    s.axis = control::Vec3::UnitY();
+    s.link.mass_kg = 2.0;
+    s.link.com_m = control::Vec3(0.3, 0.0, 0.0);
+    s.link.inertia_kgm2 = control::Mat3::Identity() * 0.02;
+    s.friction.coulomb_nm = 0.4;
+    s.friction.static_nm = 0.4;
+    s.friction.viscous_nm_s = 0.3;
+    return control::ChainModel("pendulum", {s}, control::Vec3(0.0, 0.0, -9.81));
+  }();
+  ParameterLayout layout{1, [] {
+                           JointTerms t;
+                           t.armature = false;
+                           return t;
+                         }()};
+
+  // Exact torque along a Fourier trajectory; row k's torque is the one that acts around t_k
+  // (measured timing: half a cycle earlier, as a zero-order hold reports it).
+  Recording record(double seconds, double amplitude = 1.0) const {
+    FourierExcitation e;
+    e.period_s = 4.0;
+    e.a = Eigen::MatrixXd(1, 3);
+    e.b = Eigen::MatrixXd(1, 3);
+    e.a << 1.0, -0.5, 0.3;
+    e.b << 0.4, 0.2, -0.6;
+    e.a *= amplitude;
+    e.b *= amplitude;
+    e.offset_rad = control::JointVector::Zero(1);
+    e.make_rest_at_start();
+    Recording r;
+    r.joints = {"j1"};
+    r.period_s = 1e-3;
+    const auto rows = static_cast<Eigen::Index>(seconds / r.period_s);
+    r.position_rad.resize(rows, 1);
+    r.torque_nm.resize(rows, 1);
+    control::ChainData data(model);
+    control::JointVector q, qd, qdd, tau;
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      const double t = static_cast<double>(k) * r.period_s;
+      e.sample(t, q, qd, qdd);
+      r.position_rad(k, 0) = q[0];
+      e.sample(t - 0.5 * r.period_s, q, qd, qdd);
+      control::rnea(model, data, q, qd, qdd, tau);
+      r.torque_nm(k, 0) = tau[0] + model.spec(0).friction.torque(qd[0]);
+      r.cycle.push_back(static_cast<std::uint64_t>(k) + 100);
+      r.enabled.push_back(true);
+    }
+    r.torque_timing = TorqueTiming::kMeasured;
+    return r;
+  }
+};
+
+TEST(PrepareSamples, NanCyclesAreReportedAndNeverEnterTheFit) {
+  const Pendulum p;
+  Recording r = p.record(8.0);
+  const std::uint64_t bad_cycle = r.cycle[3000];
+  r.position_rad(3000, 0) = std::nan("");
+  r.torque_nm(5000, 0) = INFINITY;
+  SampleReport report;
+  const IdentificationSamples s = prepare_samples(r, SampleOptions{}, report);
+  ASSERT_EQ(report.nan_cycles.size(), 2u);
+  EXPECT_EQ(report.nan_cycles[0], bad_cycle);
+  EXPECT_EQ(report.nan_cycles[1], r.cycle[5000]);
+  EXPECT_EQ(report.segments, 3u);
+  EXPECT_TRUE(s.q.allFinite() && s.qd.allFinite() && s.qdd.allFinite() && s.tau.allFinite());
+  // No sample within a filter's settling time of a bad cycle.
+  const Eigen::Index edge = ZeroPhaseLowPass(SampleOptions{}.cutoff_hz, 1000.0).settling_samples();
+  for (std::uint64_t c : s.cycle) {
+    for (std::uint64_t bad : report.nan_cycles) {
+      EXPECT_GE(c > bad ? c - bad : bad - c, static_cast<std::uint64_t>(edge));
+    }
+  }
+}
+
+TEST(FitBaseParameters, NoiseFreePendulumDataGiveItsParameters) {
+  const Pendulum p;
+  SampleReport report;
+  const IdentificationSamples s = prepare_samples(p.record(8.0), SampleOptions{}, report);
+  ChainRegressor regressor(p.model, p.layout);
+  const BaseParameters base = find_base_parameters(regressor);
+  const BaseEstimate e = fit_base_parameters(regressor, base, s);
+  const Eigen::VectorXd expected = base.from_full(parameters_of(p.model, p.layout));
+  for (Eigen::Index k = 0; k < base.size(); ++k) {
+    // Filtering and the half-cycle alignment leave errors far below a part in a thousand.
+    EXPECT_NEAR(e.base[k], expected[k], 2e-3 * (std::abs(expected[k]) + 0.05)) << base.name(p.layout, k);
+  }
+}
+
+TEST(FitBaseParameters, RefusesTooShortARecordWithItsConditionNumber) {
+  const Pendulum p;
+  SampleReport report;
+  const IdentificationSamples s = prepare_samples(p.record(0.5), SampleOptions{}, report);
+  ChainRegressor regressor(p.model, p.layout);
+  const BaseParameters base = find_base_parameters(regressor);
+  try {
+    fit_base_parameters(regressor, base, s);
+    FAIL() << "a half-second record was accepted";
+  } catch (const IdentificationError& e) {
+    EXPECT_NE(std::string(e.what()).find("too short"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("condition number"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitBaseParameters, RefusesAPoorlyExcitedRecordWithItsConditionNumber) {
+  const Pendulum p;
+  SampleReport report;
+  // Barely moving: gravity's two components and the friction terms cannot be told apart.
+  const IdentificationSamples s = prepare_samples(p.record(8.0, 1e-3), SampleOptions{}, report);
+  ChainRegressor regressor(p.model, p.layout);
+  const BaseParameters base = find_base_parameters(regressor);
+  try {
+    fit_base_parameters(regressor, base, s);
+    FAIL() << "a record without excitation was accepted";
+  } catch (const IdentificationError& e) {
+    EXPECT_NE(std::string(e.what()).find("poorly excited: regressor condition number"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace motion::ident

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/identification/fourier_excitation.hpp"
+#include "control/laws/computed_torque.hpp"
+#include "control/models/chain_model.hpp"
+#include "tools/motion-ident/record_csv.hpp"
+#include "tools/motion-ident/sensed_bus.hpp"
+
+namespace motion::ident_tool {
+
+/// How the simulated drives measure: `kNone` is exact (a 2^50-count encoder, the applied torque,
+/// no delay); `kRealistic` is a 17-bit encoder, a torque reading with white noise
+/// (`noise_fraction` of the rated torque, 1σ) and a bias of `bias_fraction` of it, and one cycle
+/// of bus delay.
+enum class Noise : std::uint8_t { kNone, kRealistic };
+
+struct MachineSetup {
+  const control::ChainModel* plant = nullptr;  ///< the truth: the simulated arm, its <dynamics> as friction
+  const control::ChainModel* model = nullptr;  ///< the controller's model (its friction fed forward)
+  Noise noise = Noise::kNone;
+  double noise_fraction = 0.005;
+  double bias_fraction = 0.01;
+  std::uint64_t seed = 1;        ///< the drives: which sign each torque bias has
+  std::uint64_t noise_seed = 1;  ///< this run's noise sequence
+  rt::Nanos period_ns = rt::kNanosPerMilli;
+  int substeps = 5;
+  /// Computed torque's poles (Kp = ωn², Kd = 2ζωn), as the shipped UR5 example (ur5_ctc.yaml).
+  control::CtcAxisGains gains{40.0, 1.0};
+  control::JointVector acceleration_limit_rad_s2;  ///< the group's own (also its stop ramp)
+  double following_error_limit_rad = 0.1;
+};
+
+/// What one run through the cycle gave.
+struct CycleRun {
+  std::vector<RecordedCycle> cycles;  ///< every cycle, from the first
+  std::vector<double> rms_error_rad;  ///< per axis over the excitation's cycles only
+  std::array<double, drivers::kMaxAxes> torque_bias_nm{};  ///< what the torque readings carried
+  double seconds = 0.0;  ///< simulated time
+};
+
+/// Runs `periods` periods of `excitation` on a simulated bus carrying `setup.plant`, with the
+/// daemon's own axis group and motion cycle on simulated time, computed torque on `setup.model`:
+/// enable, a quintic move from rest at the zero position to the excitation's start, then one
+/// trajectory command (64 timed waypoints of the series, the same command `motionctl
+/// trajectory` sends) per period, each from rest to rest. Every cycle is recorded. Throws
+/// std::runtime_error if the group faults (naming the event) or refuses a command.
+CycleRun run_on_cycle(const MachineSetup& setup, const ident::FourierExcitation& excitation, int periods);
+
+}  // namespace motion::ident_tool
