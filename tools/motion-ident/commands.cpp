@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include "control/identification/excitation_design.hpp"
+#include "control/identification/identification_error.hpp"
 #include "control/io/urdf_loader.hpp"
 #include "control/io/urdf_writer.hpp"
 #include "control/models/chain_match.hpp"
