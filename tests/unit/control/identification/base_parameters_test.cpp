@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <Eigen/QR>
+
 #include "control/identification/base_parameters.hpp"
 #include "control/identification/physical_parameters.hpp"
 #include "control/io/urdf_loader.hpp"
@@ -81,12 +83,10 @@ TEST(BaseParameters, PlanarTwoLinkRegroupingMatchesTheClosedForm) {
   const Eigen::MatrixXd k = base.map();
   // Whatever the pivoting chose, K must map (m2 = 1, everything else 0) to a² on the Izz1
   // combination and a on the mx1 combination: check through the torques it predicts.
-  Eigen::VectorXd only_m2 = Eigen::VectorXd::Zero(layout.size());
-  only_m2[layout.inertial(1, Inertial::kMass)] = 1.0;
-  Eigen::VectorXd equivalent = Eigen::VectorXd::Zero(layout.size());
-  equivalent[layout.inertial(0, Inertial::kIzz)] = a * a;
-  equivalent[layout.inertial(0, Inertial::kMx)] = a;
-  EXPECT_LT((k * only_m2 - k * equivalent).cwiseAbs().maxCoeff(), 1e-9);
+  const Eigen::VectorXd m2 = k.col(layout.inertial(1, Inertial::kMass));
+  const Eigen::VectorXd equivalent =
+      a * a * k.col(layout.inertial(0, Inertial::kIzz)) + a * k.col(layout.inertial(0, Inertial::kMx));
+  EXPECT_LT((m2 - equivalent).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NE(base.regrouping(layout).find("not identifiable:"), std::string::npos);
 }
 

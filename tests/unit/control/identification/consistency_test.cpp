@@ -14,8 +14,13 @@ namespace motion::ident {
 namespace {
 
 TEST(PhysicalConsistency, PseudoInertiaIsPositiveExactlyWhenTheTriangleInequalityHolds) {
+  std::mt19937_64 rng(4);
   const ParameterLayout layout(1, JointTerms{});
-  Eigen::VectorXd pi = Eigen::VectorXd::Zero(layout.size());
+  // One link at its centre of mass (no first moment), its inertia set below.
+  Eigen::VectorXd pi = parameters_of(test::random_chain(rng, 1, JointTerms{}), layout);
+  for (Inertial p : {Inertial::kMx, Inertial::kMy, Inertial::kMz, Inertial::kIxy, Inertial::kIxz, Inertial::kIyz}) {
+    pi[layout.inertial(0, p)] = 0.0;
+  }
   pi[layout.inertial(0, Inertial::kMass)] = 2.0;
   // Principal moments about the centre of mass (here the origin): 1, 1, 1.9 < 2 is realisable,
   // 1, 1, 2.1 > 1 + 1 is not (no mass distribution has it).

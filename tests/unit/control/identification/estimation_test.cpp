@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -101,7 +102,7 @@ TEST(PrepareSamples, NanCyclesAreReportedAndNeverEnterTheFit) {
   Recording r = p.record(8.0);
   const std::uint64_t bad_cycle = r.cycle[3000];
   r.position_rad(3000, 0) = std::nan("");
-  r.torque_nm(5000, 0) = INFINITY;
+  r.torque_nm(5000, 0) = std::numeric_limits<double>::infinity();
   SampleReport report;
   const IdentificationSamples s = prepare_samples(r, SampleOptions{}, report);
   ASSERT_EQ(report.nan_cycles.size(), 2u);
