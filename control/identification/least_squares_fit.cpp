@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -52,7 +53,26 @@ BaseEstimate fit_base_parameters(ChainRegressor& regressor, const BaseParameters
                   static_cast<long long>(equations), static_cast<long long>(r), o.min_rows_per_parameter, cond);
     throw IdentificationError(text);
   }
-  const Eigen::MatrixXd y = stacked_base_regressor(regressor, base, s);
+  const Eigen::MatrixXd y_all = stacked_base_regressor(regressor, base, s);
+  // Keep the equations of joints that move (see FitOptions::min_speed_rad_s).
+  std::vector<Eigen::Index> keep;
+  std::vector<Eigen::Index> joint_of;
+  for (Eigen::Index k = 0; k < s.rows(); ++k) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (std::abs(s.qd(k, j)) >= o.min_speed_rad_s) {
+        keep.push_back(k * n + j);
+        joint_of.push_back(j);
+      }
+    }
+  }
+  const auto m = static_cast<Eigen::Index>(keep.size());
+  Eigen::MatrixXd y(m, r);
+  Eigen::VectorXd tau(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Eigen::Index row = keep[static_cast<std::size_t>(i)];
+    y.row(i) = y_all.row(row);
+    tau[i] = s.tau(row / n, row % n);
+  }
   const double cond = scaled_condition_number(y);
   if (!(cond <= o.max_condition)) {
     std::snprintf(text, sizeof text,
@@ -60,41 +80,40 @@ BaseEstimate fit_base_parameters(ChainRegressor& regressor, const BaseParameters
                   cond, o.max_condition);
     throw IdentificationError(text);
   }
-  Eigen::VectorXd tau(equations);
-  for (Eigen::Index k = 0; k < s.rows(); ++k) tau.segment(k * n, n) = s.tau.row(k).transpose();
 
   // Pass 1: ordinary least squares for each joint's residual level.
   const Eigen::VectorXd ols = y.colPivHouseholderQr().solve(tau);
   const Eigen::VectorXd residual = tau - y * ols;
   control::JointVector sigma(n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    double ss = 0.0, level = 0.0;
-    for (Eigen::Index k = 0; k < s.rows(); ++k) {
-      ss += residual[k * n + j] * residual[k * n + j];
-      level += tau[k * n + j] * tau[k * n + j];
+    double ss = 0.0, level = 0.0, count = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      if (joint_of[static_cast<std::size_t>(i)] != j) continue;
+      ss += residual[i] * residual[i];
+      level += tau[i] * tau[i];
+      count += 1.0;
     }
-    const double dof_share = static_cast<double>(s.rows()) - static_cast<double>(r) / static_cast<double>(n);
+    const double dof_share = count - static_cast<double>(r) / static_cast<double>(n);
     // Noise-free data leave only round-off; a floor keeps the weights finite.
-    sigma[j] = std::max(std::sqrt(ss / std::max(dof_share, 1.0)), 1e-9 * std::sqrt(level / static_cast<double>(s.rows())) + 1e-12);
+    sigma[j] = std::max(std::sqrt(ss / std::max(dof_share, 1.0)), 1e-9 * std::sqrt(level / std::max(count, 1.0)) + 1e-12);
   }
   // Pass 2: rows scaled by 1/σ_j.
   Eigen::MatrixXd yw = y;
   Eigen::VectorXd tw = tau;
-  for (Eigen::Index k = 0; k < s.rows(); ++k) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      yw.row(k * n + j) /= sigma[j];
-      tw[k * n + j] /= sigma[j];
-    }
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double w = sigma[joint_of[static_cast<std::size_t>(i)]];
+    yw.row(i) /= w;
+    tw[i] /= w;
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(yw);
   BaseEstimate e;
   e.base = qr.solve(tw);
-  const double chi2 = (tw - yw * e.base).squaredNorm() / static_cast<double>(std::max<Eigen::Index>(equations - r, 1));
+  const double chi2 = (tw - yw * e.base).squaredNorm() / static_cast<double>(std::max<Eigen::Index>(m - r, 1));
   e.information = yw.transpose() * yw / chi2;
   e.covariance = e.information.inverse();
   e.sigma_nm = sigma * std::sqrt(chi2);
   e.condition_number = cond;
-  e.equations = equations;
+  e.equations = m;
   return e;
 }
 

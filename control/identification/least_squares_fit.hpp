@@ -10,6 +10,9 @@ namespace motion::ident {
 struct FitOptions {
   double max_condition = 1e3;   ///< refuse data whose column-scaled base regressor is worse
   int min_rows_per_parameter = 20;  ///< refuse fewer stacked equations than this per base parameter
+  /// A joint's equation is left out where its speed is below this: around a reversal the
+  /// filtered Coulomb term (a step) and the Coulomb term of the filtered speed differ.
+  double min_speed_rad_s = 0.1;
 };
 
 /// The base parameters estimated from samples by weighted least squares.
