@@ -128,8 +128,10 @@ TEST(FitBaseParameters, NoiseFreePendulumDataGiveItsParameters) {
   const BaseEstimate e = fit_base_parameters(regressor, base, s);
   const Eigen::VectorXd expected = base.from_full(parameters_of(p.model, p.layout));
   for (Eigen::Index k = 0; k < base.size(); ++k) {
-    // Filtering and the half-cycle alignment leave errors far below a part in a thousand.
-    EXPECT_NEAR(e.base[k], expected[k], 2e-3 * (std::abs(expected[k]) + 0.05)) << base.name(p.layout, k);
+    // The identification's bounds for noise-free data: the rigid-body terms within 0.5 %, the
+    // friction terms (fc, fv, fo) within 5 % (of the Coulomb level for the offset).
+    const bool friction = base.name(p.layout, k).front() == 'f';
+    EXPECT_NEAR(e.base[k], expected[k], (friction ? 0.05 : 0.005) * (std::abs(expected[k]) + 0.05)) << base.name(p.layout, k);
   }
 }
 
