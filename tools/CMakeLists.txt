@@ -1,5 +1,6 @@
 add_subdirectory(motion-sim)
 add_subdirectory(motion-kin)
+add_subdirectory(motion-ident)
 add_subdirectory(bench)
 add_subdirectory(motionctl)
 add_subdirectory(dds_bench)
