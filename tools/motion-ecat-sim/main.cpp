@@ -128,12 +128,15 @@ int main(int argc, char** argv) {
       std::size_t len = 0;
       rt::Nanos rx = 0;
       while (port.receive(buf, sizeof buf, len, rx)) {
-        if (seg.process(buf, len, sizeof buf, rx) && !port.send(buf, len)) ++send_failures;
+        // The link goes down behind cyclic frame AT: on the next frame, which is not answered.
+        // Taking it down right after sending AT could drop AT's reply still queued in the veth.
         if (link_at != 0 && !link_done && seg.cyclic_frames() >= link_at) {
           link_done = true;
           link_is_down = set_link(interface, false);
           link_up_at = rt::monotonic_now() + link_ms * rt::kNanosPerMilli;
+          continue;
         }
+        if (seg.process(buf, len, sizeof buf, rx) && !port.send(buf, len)) ++send_failures;
       }
       const rt::Nanos now = rt::monotonic_now();
       seg.tick(now);
