@@ -19,7 +19,7 @@ run_packages=(
 # What the suites, the tools and the CI stages need beyond that.
 test_packages=(
   git systemd libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
-  rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox
+  rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox tshark
   clang-14 libclang-rt-14-dev
 )
 case "$what" in

@@ -4,7 +4,9 @@
 #include <exception>
 #include <iostream>
 
+#include "tools/motion-sim/delta_command.hpp"
 #include "tools/motion-sim/flexible_command.hpp"
+#include "tools/motion-sim/impedance_command.hpp"
 #include "tools/motion-sim/tracking_command.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_tracking_command(app);
   add_flexible_command(app);
+  add_delta_command(app);
+  add_impedance_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

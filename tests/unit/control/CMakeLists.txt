@@ -37,13 +37,27 @@ motion_test(control_alloc_test LABELS unit
   LIBS motion_control motion_control_io motion_alloc_trap)
 target_compile_definitions(control_alloc_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
-# The tracking study's physics claims (CTC beats PID with an exact model; adaptive and robust
-# beat CTC under a bias; adaptive beats CTC under the modelled coupling), computed from the runs:
-# motion-sim exits non-zero when one fails.
+# The tracking study's claims, computed from the runs: what each law should do with an exact
+# model, inside and beyond the robust law's stated uncertainty class, and under mismatches no
+# regressor represents (coupling 2 -> 1, friction, payload). motion-sim exits non-zero when one fails.
 add_test(NAME motion_sim_tracking_claims COMMAND motion-sim tracking --duration 6)
 set_tests_properties(motion_sim_tracking_claims PROPERTIES LABELS "unit;sim")
 add_dependencies(motion_suites motion-sim)
 
 motion_test(environment_test LABELS unit
-  SOURCES contact_plane_test.cpp
+  SOURCES contact_plane_test.cpp environment_test.cpp force_torque_sensor_test.cpp contact_plant_test.cpp
   LIBS motion_control)
+
+# Task space and interaction: serial kinematics, the Cartesian impedance law in closed loop on
+# the UR5, the step-response fit the free-space checks use, and the allocation trap around them.
+motion_test(impedance_test LABELS unit
+  SOURCES serial_kinematics_test.cpp cartesian_impedance_test.cpp second_order_fit_test.cpp sampled_gain_limit_test.cpp
+          impedance_alloc_test.cpp impedance_harness.cpp ur5_fixture.cpp chain_fixtures.cpp
+  LIBS motion_control motion_control_io motion_drivers motion_alloc_trap)
+target_compile_definitions(impedance_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+# The impedance study's checks (the target second-order system, the series-spring force, the
+# force loop with and without unmodelled friction, the sensorless case that should lose),
+# computed from its runs: motion-sim exits non-zero when one fails.
+add_test(NAME motion_sim_impedance_claims COMMAND motion-sim impedance)
+set_tests_properties(motion_sim_impedance_claims PROPERTIES LABELS "study;sim" TIMEOUT 300)
