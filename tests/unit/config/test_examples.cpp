@@ -39,7 +39,7 @@ std::string join_lines(const std::vector<std::string>& lines) {
 }
 
 TEST(Examples, MinimalHoldsOnlyRequiredKeys) {
-  const auto lines = split_lines(test::read_text(examples_dir() + "/minimal.yaml"));
+  const auto lines = split_lines(test::read_text(MOTION_CONFIG_SOURCE_DIR "/examples/minimal.yaml"));
   std::size_t tried = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& line = lines[i];
