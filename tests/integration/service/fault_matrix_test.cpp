@@ -327,9 +327,10 @@ TEST(FaultMatrix, EStopLatchesUntilAFaultReset) {
   EXPECT_EQ(rig.state(), GroupState::kStopping);
   rig.run(2000);
   EXPECT_EQ(rig.state(), GroupState::kFault);
-  // The ramp was a controlled stop: the reference velocity fell monotonically to zero.
+  // The ramp was a controlled stop: the reference velocity fell monotonically to zero. (Once the
+  // fault latches, the reference follows the measured state, so that enabling starts from it.)
   double last = std::abs(rig.sample(at).reference_velocity_rad_s[0]);
-  for (std::uint64_t c = at + 1; c < rig.k(); ++c) {
+  for (std::uint64_t c = at + 1; c < rig.k() && rig.sample(c).state == GroupState::kStopping; ++c) {
     const double v = std::abs(rig.sample(c).reference_velocity_rad_s[0]);
     EXPECT_LE(v, last + 1e-12);
     last = v;
