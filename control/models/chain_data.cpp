@@ -2,11 +2,6 @@
 
 namespace motion::control {
 
-ChainData::ChainData(const ChainModel& model) noexcept {
-  const Eigen::Index n = model.dof();
-  mass.setZero(n, n);
-  bias.setZero(n);
-  zero.setZero(n);
-}
+ChainData::ChainData(const ChainModel& model) noexcept { (void)model; }
 
 }  // namespace motion::control

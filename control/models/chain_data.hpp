@@ -17,17 +17,16 @@ struct ChainData {
   std::array<Mat3, kMaxJoints> world_r{};
   std::array<Vec3, kMaxJoints> world_p{};
 
-  // Newton–Euler recursion, link frames.
-  std::array<Vec3, kMaxJoints> omega{};
-  std::array<Vec3, kMaxJoints> omega_dot{};
-  std::array<Vec3, kMaxJoints> accel{};   ///< linear acceleration of the frame origin
-  std::array<Vec3, kMaxJoints> force{};   ///< force on link i from its parent
-  std::array<Vec3, kMaxJoints> moment{};  ///< moment about the frame origin
+  // The same joint transforms in DH frames (model.dh()), as RNEA, CRBA and forward dynamics use
+  // them: cos θ, sin θ, and the origin of frame i' in frame (i−1)'.
+  std::array<double, kMaxJoints> cos_theta{};
+  std::array<double, kMaxJoints> sin_theta{};
+  std::array<Vec3, kMaxJoints> origin_m{};
 
-  // Composite rigid bodies, link frames: mass, first moment, inertia about the origin.
-  std::array<double, kMaxJoints> comp_mass{};
-  std::array<Vec3, kMaxJoints> comp_h{};
-  std::array<Mat3, kMaxJoints> comp_i{};
+  // gravity_torque's recursion, link frames: the force on each link from its parent and the
+  // moment about its origin.
+  std::array<Vec3, kMaxJoints> force{};
+  std::array<Vec3, kMaxJoints> moment{};
 
   // Coriolis matrix, spatial quantities in base axes at the base origin.
   std::array<Vec6, kMaxJoints> s{};      ///< joint motion subspace
@@ -36,11 +35,6 @@ struct ChainData {
   std::array<Mat6, kMaxJoints> body_i{};
   Mat6 comp_inertia = Mat6::Zero();
   Mat6 comp_b = Mat6::Zero();
-
-  // Forward dynamics.
-  JointMatrix mass;
-  JointVector bias;
-  JointVector zero;
 };
 
 }  // namespace motion::control

@@ -81,6 +81,7 @@ ChainModel::ChainModel(std::string name, const std::vector<ChainJointSpec>& join
     i_origin_[k] = j.link.inertia_kgm2 - j.link.mass_kg * (cx * cx);
     armature_[k] = j.armature_kgm2;
   }
+  dh_ = make_dh_chain(*this);
 }
 
 }  // namespace motion::control

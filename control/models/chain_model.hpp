@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "control/models/dh_frames.hpp"
 #include "control/models/spatial.hpp"
 #include "control/types.hpp"
 
@@ -70,6 +71,9 @@ class ChainModel {
   const Vec3& com(Eigen::Index i) const noexcept { return com_[i]; }
   double armature(Eigen::Index i) const noexcept { return armature_[i]; }
 
+  /// The chain in modified Denavit–Hartenberg frames, where the dynamics kernels run.
+  const DhChain& dh() const noexcept { return dh_; }
+
  private:
   std::string name_;
   Eigen::Index n_ = 0;
@@ -86,6 +90,7 @@ class ChainModel {
   std::array<Mat3, kMaxJoints> i_com_{};
   std::array<Mat3, kMaxJoints> i_origin_{};
   std::array<double, kMaxJoints> armature_{};
+  DhChain dh_;
 };
 
 /// Throws ModelError unless `inertia` is finite, symmetric and positive definite. `where`

@@ -7,6 +7,7 @@
 #include "control/models/chain_dynamics.hpp"
 #include "control/models/coriolis.hpp"
 #include "control/models/crba.hpp"
+#include "control/models/forward_dynamics.hpp"
 #include "control/models/gravity.hpp"
 #include "control/models/kinematics.hpp"
 #include "control/models/rnea.hpp"
@@ -192,6 +193,111 @@ TEST(ChainPlant, FollowsTheSamePathAsTheRigidPlantOnMCgAndConservesEnergy) {
   const double e0 = free_plant.energy();
   for (int k = 0; k < 10000; ++k) free_plant.step(2e-4, JointVector::Zero(6));
   EXPECT_LT(std::abs(free_plant.energy() - e0), 1e-6 * std::max(1.0, std::abs(e0)));
+}
+
+TEST(ChainDynamics, RneaIsMassTimesAccelerationPlusCoriolisAndGravityOnRandomChains) {
+  // RNEA and CRBA run in DH frames; C and g are computed in link and base frames by other code:
+  // τ = M q̈ + C q̇ + g ties the two, on every joint count, prismatic joints and armature included.
+  std::mt19937_64 rng(41);
+  JointVector tau, bias, g;
+  JointMatrix m, c;
+  for (int n = 1; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const ChainModel model = test::random_chain(rng, n, true);
+      ChainData data(model);
+      const JointVector q = random_vector(rng, n, 3.2), qd = random_vector(rng, n, 3.0);
+      const JointVector qdd = random_vector(rng, n, 10.0);
+      rnea(model, data, q, qd, qdd, tau);
+      crba(model, data, q, m);
+      rnea(model, data, q, qd, JointVector::Zero(n), true, bias);
+      coriolis_matrix(model, data, q, qd, c);
+      gravity_torque(model, data, q, g);
+      const double scale = std::max(1.0, tau.cwiseAbs().maxCoeff());
+      EXPECT_LT((tau - (m * qdd + bias)).cwiseAbs().maxCoeff(), 1e-11 * scale) << "n = " << n;
+      EXPECT_LT((tau - (m * qdd + c * qd + g)).cwiseAbs().maxCoeff(), 1e-10 * scale) << "n = " << n;
+      EXPECT_LT((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-13 * std::max(1.0, m.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+TEST(ChainDynamics, ForwardDynamicsInvertsRneaOnRandomChains) {
+  std::mt19937_64 rng(43);
+  JointVector tau, qdd_back;
+  for (int n = 1; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const ChainModel model = test::random_chain(rng, n, true);
+      ChainData data(model);
+      ForwardDynamics fd(model);
+      const JointVector q = random_vector(rng, n, 3.2), qd = random_vector(rng, n, 3.0);
+      const JointVector qdd = random_vector(rng, n, 10.0);
+      rnea(model, data, q, qd, qdd, tau);
+      fd.compute(model, data, q, qd, tau, qdd_back);
+      ASSERT_EQ(qdd_back.size(), n);
+      EXPECT_LT((qdd_back - qdd).cwiseAbs().maxCoeff(), 1e-7) << "n = " << n << ", trial " << trial;
+    }
+  }
+}
+
+TEST(SpatialAlgebra, Sym3TurnsAndShiftsAsTheMatrixFormulasDo) {
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  for (int k = 0; k < 100; ++k) {
+    Mat3 a;
+    a << u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng);
+    const Mat3 i = a * a.transpose();
+    const Sym3 s = Sym3::from(i);
+    const double th = 3.0 * u(rng), al = 3.0 * u(rng);
+    const Mat3 rz = Eigen::AngleAxisd(th, Vec3::UnitZ()).toRotationMatrix();
+    const Mat3 rx = Eigen::AngleAxisd(al, Vec3::UnitX()).toRotationMatrix();
+    EXPECT_LT((turned_about_z(s, std::cos(th), std::sin(th)).matrix() - rz * i * rz.transpose()).cwiseAbs().maxCoeff(), 1e-14);
+    const Sym3 tx = turned_about_x(s, std::cos(al), std::sin(al), std::cos(2.0 * al), std::sin(2.0 * al));
+    EXPECT_LT((tx.matrix() - rx * i * rx.transpose()).cwiseAbs().maxCoeff(), 1e-14);
+    // A point body of mass m at c (about the old origin) moved to an origin from which the old lies at p.
+    const double m = 1.0 + u(rng);
+    const Vec3 c = vec(), p = vec();
+    const Mat3 cx = skew(c), dx = skew(c + p);
+    const Sym3 about_old = Sym3::from(i - m * cx * cx);
+    const Mat3 shifted = shifted_inertia(about_old, m, v3(m * c), v3(p)).matrix();
+    EXPECT_LT((shifted - (i - m * dx * dx)).cwiseAbs().maxCoeff(), 1e-13);
+    // The acceleration tensor applies ω̇ × r + ω × (ω × r).
+    const Vec3 w = vec(), wd = vec(), r = vec();
+    const V3 got = acceleration_tensor(v3(w), v3(wd)) * v3(r);
+    const Vec3 want = wd.cross(r) + w.cross(w.cross(r));
+    EXPECT_LT((Vec3(got.x, got.y, got.z) - want).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
+
+TEST(DhFrames, ComposeToTheLinkFramesOfForwardKinematics) {
+  // Base frame · Π (origin, Rx(α) Rz(θ)) · (frame i' in link i)⁻¹ is link i's frame at every q.
+  std::mt19937_64 rng(47);
+  for (int n = 1; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const ChainModel model = test::random_chain(rng, n);
+      const DhChain& dh = model.dh();
+      ChainData data(model);
+      const JointVector q = random_vector(rng, n, 3.2);
+      forward_kinematics(model, q, data);
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.linear() = dh.base_rotation;
+      t.translation() = dh.base_origin_m;
+      for (int i = 0; i < n; ++i) {
+        const DhJoint& j = dh.joint[i];
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        const double theta = j.revolute ? j.theta0_rad + q[i] : j.theta0_rad;
+        const Mat3 rx = Eigen::AngleAxisd(std::atan2(j.sin_alpha, j.cos_alpha), Vec3::UnitX()).toRotationMatrix();
+        x.linear() = rx * Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
+        x.translation() = j.revolute ? j.origin_m : Vec3(j.origin_m + q[i] * j.slide_axis);
+        t = t * x;
+        Eigen::Isometry3d primed = Eigen::Isometry3d::Identity();
+        primed.linear() = dh.frame_rotation[i];
+        primed.translation() = dh.frame_origin_m[i];
+        const Eigen::Isometry3d link = t * primed.inverse();
+        EXPECT_LT((link.linear() - data.world_r[i]).cwiseAbs().maxCoeff(), 1e-12) << "n = " << n;
+        EXPECT_LT((link.translation() - data.world_p[i]).cwiseAbs().maxCoeff(), 1e-12) << "n = " << n;
+      }
+    }
+  }
 }
 
 TEST(ChainKinematics, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
