@@ -1,7 +1,9 @@
-// RNEA and CRBA: motiond's chain algorithms against KDL's on the same 6-DoF model.
+// RNEA, CRBA and forward dynamics: motiond's chain algorithms (the library the control cycle
+// links) against KDL's, each side's model built from the same URDF file.
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
@@ -15,8 +17,13 @@
 
 namespace motion::bench {
 
+const std::string& six_axis_urdf() {
+  static const std::string path = std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf";
+  return path;
+}
+
 const control::ChainModel& six_axis_model() {
-  static const control::ChainModel model = control::load_urdf(std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf");
+  static const control::ChainModel model = control::load_urdf(six_axis_urdf());
   return model;
 }
 
@@ -67,11 +74,11 @@ void BM_Rnea(benchmark::State& state) {
     k = (k + 1) % pool.q.size();
   }
 }
-BENCHMARK(BM_Rnea)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Rnea);
 
 void BM_KdlRnea(benchmark::State& state) {
   const control::ChainModel& model = six_axis_model();
-  const KDL::Chain chain = to_kdl(model);
+  const KDL::Chain chain = kdl_chain_from_urdf(six_axis_urdf(), model.spec(model.dof() - 1).link_name);
   const control::Vec3& g = model.gravity();
   KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(g.x(), g.y(), g.z()));
   const KdlStates pool(StatePool(model.dof()));
@@ -85,7 +92,7 @@ void BM_KdlRnea(benchmark::State& state) {
     k = (k + 1) % pool.q.size();
   }
 }
-BENCHMARK(BM_KdlRnea)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_KdlRnea);
 
 void BM_Crba(benchmark::State& state) {
   const control::ChainModel& model = six_axis_model();
@@ -100,11 +107,11 @@ void BM_Crba(benchmark::State& state) {
     k = (k + 1) % pool.q.size();
   }
 }
-BENCHMARK(BM_Crba)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Crba);
 
 void BM_KdlCrba(benchmark::State& state) {
   const control::ChainModel& model = six_axis_model();
-  const KDL::Chain chain = to_kdl(model);
+  const KDL::Chain chain = kdl_chain_from_urdf(six_axis_urdf(), model.spec(model.dof() - 1).link_name);
   const control::Vec3& g = model.gravity();
   KDL::ChainDynParam dyn(chain, KDL::Vector(g.x(), g.y(), g.z()));
   const KdlStates pool(StatePool(model.dof()));
@@ -117,7 +124,7 @@ void BM_KdlCrba(benchmark::State& state) {
     k = (k + 1) % pool.q.size();
   }
 }
-BENCHMARK(BM_KdlCrba)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_KdlCrba);
 
 void BM_CoriolisMatrix(benchmark::State& state) {
   const control::ChainModel& model = six_axis_model();
@@ -149,6 +156,24 @@ void BM_ForwardDynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForwardDynamics);
+
+void BM_KdlForwardDynamics(benchmark::State& state) {
+  const control::ChainModel& model = six_axis_model();
+  const KDL::Chain chain = kdl_chain_from_urdf(six_axis_urdf(), model.spec(model.dof() - 1).link_name);
+  const control::Vec3& g = model.gravity();
+  KDL::ChainFdSolver_RNE solver(chain, KDL::Vector(g.x(), g.y(), g.z()));
+  const KdlStates pool(StatePool(model.dof()));
+  const KDL::Wrenches wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  KDL::JntArray qdd(6);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    solver.CartToJnt(pool.q[k], pool.qd[k], pool.qdd[k], wrenches, qdd);
+    benchmark::DoNotOptimize(qdd.data.data());
+    benchmark::ClobberMemory();
+    k = (k + 1) % pool.q.size();
+  }
+}
+BENCHMARK(BM_KdlForwardDynamics);
 
 }  // namespace
 }  // namespace motion::bench

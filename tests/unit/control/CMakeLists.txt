@@ -3,6 +3,7 @@ motion_test(control_foundation_test LABELS unit
   LIBS motion_control)
 
 find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
 
 motion_test(chain_dynamics_test LABELS unit
   SOURCES chain_dynamics_test.cpp independent_axes_test.cpp chain_fixtures.cpp
@@ -11,8 +12,8 @@ target_compile_definitions(chain_dynamics_test PRIVATE MOTION_ROBOTS_DIR="${PROJ
 
 motion_test(chain_kdl_test LABELS unit
   SOURCES chain_kdl_test.cpp chain_fixtures.cpp ${PROJECT_SOURCE_DIR}/tools/bench/kdl_chain.cpp
-  LIBS motion_control motion_control_io ${orocos_kdl_LIBRARIES})
-target_include_directories(chain_kdl_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  LIBS motion_control motion_control_io ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+target_include_directories(chain_kdl_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(chain_kdl_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
 motion_test(chain_loader_test LABELS unit
