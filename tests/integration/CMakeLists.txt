@@ -27,3 +27,11 @@ motion_test(motiond_dds_test LABELS integration
 target_compile_definitions(motiond_dds_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>"
   MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
 add_dependencies(motiond_dds_test motiond motionctl)
+
+if(TARGET motion-bench)
+  motion_test(motion_bench_cli_test LABELS integration
+    SOURCES motion_bench_cli_test.cpp
+    LIBS motion_test_subprocess nlohmann_json::nlohmann_json)
+  target_compile_definitions(motion_bench_cli_test PRIVATE MOTION_BENCH_PATH="$<TARGET_FILE:motion-bench>")
+  add_dependencies(motion_bench_cli_test motion-bench)
+endif()

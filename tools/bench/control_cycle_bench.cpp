@@ -49,7 +49,7 @@ void BM_ControlCycle(benchmark::State& state) {
     k = (k + 1) % pool.q.size();
   }
 }
-BENCHMARK(BM_ControlCycle)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ControlCycle);
 
 }  // namespace
 }  // namespace motion::bench
