@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev valgrind
   libfastrtps-dev libfastcdr-dev fastddsgen openssl
   liborocos-kdl-dev liburdfdom-dev libsystemd-dev systemd
   rt-tests can-utils user-mode-linux kmod iproute2 gnuplot-nox
