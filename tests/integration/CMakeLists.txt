@@ -33,3 +33,10 @@ add_dependencies(motiond_dds_test motiond motionctl)
 motion_test(daemon_cycle_test LABELS integration
   SOURCES can_drive_modes_test.cpp bumpless_enable_test.cpp
   LIBS motion_daemon motion_drive_sim_node)
+if(TARGET motion-bench)
+  motion_test(motion_bench_cli_test LABELS integration
+    SOURCES motion_bench_cli_test.cpp
+    LIBS motion_test_subprocess nlohmann_json::nlohmann_json)
+  target_compile_definitions(motion_bench_cli_test PRIVATE MOTION_BENCH_PATH="$<TARGET_FILE:motion-bench>")
+  add_dependencies(motion_bench_cli_test motion-bench)
+endif()
