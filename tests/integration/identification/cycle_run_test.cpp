@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "control/identification/identify.hpp"
+#include "control/models/chain_dynamics.hpp"
+#include "control/models/friction.hpp"
 #include "control/identification/physical_parameters.hpp"
 #include "control/io/urdf_loader.hpp"
 #include "tools/motion-ident/cycle_run.hpp"
@@ -58,10 +60,38 @@ TEST(CycleRun, RecordsEveryCycleAndFollowsTheExcitation) {
   const CycleRun run = run_on_cycle(setup, e, 2);
   ASSERT_GT(run.cycles.size(), 6000u);
   for (std::size_t k = 1; k < run.cycles.size(); ++k) ASSERT_EQ(run.cycles[k].cycle, run.cycles[k - 1].cycle + 1);
-  // Computed torque on a model 30 % light, without friction: errors of milliradians, not more.
-  for (double e_rad : run.rms_error_rad) {
-    EXPECT_GT(e_rad, 0.0);
-    EXPECT_LT(e_rad, 0.01);
+  // Computed torque on a model 30 % light, without friction. The error obeys
+  // ë + 2ζωn ė + ωn² e = d, d = M̂⁻¹(τ_plant − τ_model) along the reference; with ζ = 1 no
+  // frequency passes with a gain above 1/ωn², so rms(e) ≤ rms(d)/ωn² (Parseval, the motion being
+  // periodic). A factor 1.2 leaves room for what that linear picture leaves out: the sampled
+  // loop, the velocity filter's lag, d taken on the reference rather than on the motion. Most of
+  // d is at the series' low harmonics, where the gain is close to 1/ωn², so the error is not far
+  // below the bound either: a law handed the plant's own model would be.
+  control::ChainDynamics plant(arm.truth), model(arm.nominal);
+  control::JointFriction plant_friction;
+  for (Eigen::Index i = 0; i < 2; ++i) plant_friction.joint[i] = arm.truth.spec(i).friction;
+  Eigen::Vector2d d_sq = Eigen::Vector2d::Zero();
+  const int samples = 3000;
+  for (int k = 0; k < samples; ++k) {
+    control::JointVector q, qd, qdd, tau_p, tau_m, f;
+    e.sample(e.period_s * k / samples, q, qd, qdd);
+    plant.inverse_dynamics(q, qd, qdd, tau_p);
+    model.inverse_dynamics(q, qd, qdd, tau_m);
+    plant_friction.torque(qd, f);
+    control::JointMatrix m_hat;
+    model.mass_matrix(q, m_hat);
+    const Eigen::Vector2d d = m_hat.topLeftCorner(2, 2).ldlt().solve((tau_p + f - tau_m).head<2>());
+    d_sq += d.cwiseAbs2();
+  }
+  const double wn = setup.gains.natural_frequency_rad_s;
+  ASSERT_EQ(setup.gains.damping_ratio, 1.0);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const double bound = std::sqrt(d_sq[i] / samples) / (wn * wn);
+    const double e_rad = run.rms_error_rad[static_cast<std::size_t>(i)];
+    std::printf("[ figure ] joint %d: rms tracking error %.2f mrad, linear bound rms(d)/wn^2 %.2f mrad\n",
+                static_cast<int>(i), 1e3 * e_rad, 1e3 * bound);
+    EXPECT_GT(e_rad, 0.5 * bound);
+    EXPECT_LT(e_rad, 1.2 * bound);
   }
   // The reference passes the series' samples at the waypoint times.
   control::JointVector q, qd, qdd;
