@@ -48,9 +48,7 @@ build_dir="${MOTION_BUILD_DIR:-build}"
 # missing) and leaves an existing configuration as it is; `test` turns them on.
 suites=()
 if [ "$what" = test ]; then
-  # Without precompiled headers: the test build is the one checked with warnings as errors,
-  # and GCC 12 warns falsely in code that reads them (cmake/precompiled_headers.cmake).
-  suites=(-DMOTION_BUILD_TESTS=ON -DMOTION_BUILD_BENCHMARKS=ON -DMOTION_PCH=OFF)
+  suites=(-DMOTION_BUILD_TESTS=ON -DMOTION_BUILD_BENCHMARKS=ON)
 elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
   suites=(-DMOTION_BUILD_TESTS=OFF -DMOTION_BUILD_BENCHMARKS=OFF)
 fi
