@@ -1,3 +1,3 @@
 motion_test(control_compliant_test LABELS unit
-  SOURCES compliant_mount_test.cpp servo_model_test.cpp
+  SOURCES compliant_mount_test.cpp servo_model_test.cpp model_fit_test.cpp
   LIBS motion_control)
