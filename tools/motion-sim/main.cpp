@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "tools/motion-sim/compliant_command.hpp"
 #include "tools/motion-sim/flexible_command.hpp"
 #include "tools/motion-sim/tracking_command.hpp"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_tracking_command(app);
   add_flexible_command(app);
+  add_compliant_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

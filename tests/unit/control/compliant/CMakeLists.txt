@@ -1,4 +1,11 @@
 motion_test(control_compliant_test LABELS unit
   SOURCES compliant_mount_test.cpp servo_model_test.cpp model_fit_test.cpp information_filter_test.cpp
-          learning_loop_test.cpp pose_force_law_test.cpp feedforward_file_test.cpp
-  LIBS motion_control motion_control_io)
+          learning_loop_test.cpp pose_force_law_test.cpp feedforward_file_test.cpp compliant_alloc_test.cpp
+  LIBS motion_control motion_control_io motion_alloc_trap)
+# The study's runs (identification, learning on three paths, the unseen path, the contact):
+# their own label, left out of the sanitizer builds.
+motion_test(control_compliant_study_test LABELS study
+  SOURCES compliant_study_test.cpp
+  LIBS motion_control)
+add_test(NAME motion_sim_compliant_claims COMMAND motion-sim compliant)
+set_tests_properties(motion_sim_compliant_claims PROPERTIES LABELS "study")
