@@ -5,7 +5,9 @@
 #include <iostream>
 
 #include "tools/motion-sim/compliant_command.hpp"
+#include "tools/motion-sim/delta_command.hpp"
 #include "tools/motion-sim/flexible_command.hpp"
+#include "tools/motion-sim/impedance_command.hpp"
 #include "tools/motion-sim/tracking_command.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,8 @@ int main(int argc, char** argv) {
   add_tracking_command(app);
   add_flexible_command(app);
   add_compliant_command(app);
+  add_delta_command(app);
+  add_impedance_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
