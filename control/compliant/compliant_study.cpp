@@ -1,5 +1,6 @@
 #include "control/compliant/compliant_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -254,6 +255,19 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   const ForceExperimentResult literal = run_force_experiment(sc, printed);
   add("force_control_eq2_as_printed", 0, "settling_error_pct", literal.settling_error_pct);
   add("force_control_eq2_as_printed", 0, "overshoot_pct", literal.overshoot_pct);
+  // Where each form settles, from the compliances alone (control/compliant/pose_force_law.hpp):
+  // the contact-scaled form at f̂ = f_d, i.e. f = Ĉ_s / C_s f_d; the printed form at
+  // ŝ_ac = Ĉ_t f_d, i.e. f = Ĉ_t / C_s f_d. The sensor's quantum and noise on the contact
+  // displacement C_s f_d bound what the runs may differ from that by.
+  const double true_cz = 1.0 / sc.robot.mount.stiffness_n_m.z();
+  const double believed_cz = fc.law.sensor_compliance_m_n.z();
+  const double believed_ct = believed_cz + fc.law.environment_compliance_m_n.z();
+  const double predicted_total_pct = 100.0 * std::abs(believed_cz / true_cz - 1.0);
+  const double predicted_printed_pct = 100.0 * std::abs(believed_ct / true_cz - 1.0);
+  const double resolution_pct =
+      100.0 * (sc.robot.sensor.resolution_m + sc.robot.sensor.noise_m) / (true_cz * fc.desired_force_n);
+  add("force_control", 0, "predicted_settling_error_pct", predicted_total_pct);
+  add("force_control_eq2_as_printed", 0, "predicted_settling_error_pct", predicted_printed_pct);
 
   res.feedforward.robot = "gantry_xyz";
   res.feedforward.axes = {"x", "y", "z"};
@@ -273,6 +287,24 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
                         free_n <= 0.1 * free0,
                         format("iteration %d: %.4f mm", opt.tool_iterations, free_n) +
                             format(" = %.1f %% of %.4f mm", 100.0 * free_n / free0, free0)});
+  {
+    // The nominal case (the sensor only quantises): the error falls at every iteration until
+    // it is within 1 % of the lowest it reaches, where quantisation moves it either way.
+    double floor = free0;
+    for (int j = 0; j <= opt.tool_iterations; ++j) floor = std::min(floor, value("free_motion_noise_free", j, "rms_error_mm"));
+    int falls = 0;
+    bool monotone = true;
+    for (int j = 1; j <= opt.tool_iterations && monotone; ++j) {
+      const double before = value("free_motion_noise_free", j - 1, "rms_error_mm");
+      if (before <= 1.01 * floor) break;
+      monotone = value("free_motion_noise_free", j, "rms_error_mm") < before;
+      falls += monotone ? 1 : 0;
+    }
+    res.claims.push_back({"nominal case: the error falls at every iteration down to its floor (within 1 %)",
+                          monotone && falls >= 1,
+                          format("%d falls to the floor %.4f mm (%.1f %% of iteration 0)", falls, floor,
+                                 100.0 * floor / value("free_motion_noise_free", 0, "rms_error_mm"))});
+  }
   const double unseen0 = value("unseen", 0, "rms_error_mm");
   const double unseen1 = value("unseen", 1, "rms_error_mm");
   res.claims.push_back({"the regressed filter halves the error on the unseen path", unseen1 <= 0.5 * unseen0,
@@ -280,6 +312,13 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   res.claims.push_back({"force settles within 2 %", force.settling_error_pct <= 2.0,
                         format("|f - f_d| / f_d = %.2f %% (mean %.2f N over the last 0.2 s)", force.settling_error_pct,
                                force.mean_force_n)});
+  res.claims.push_back(
+      {"both forms of eq. 2 settle where the compliances predict, within the sensor's resolution",
+       std::abs(force.settling_error_pct - predicted_total_pct) <= resolution_pct &&
+           std::abs(literal.settling_error_pct - predicted_printed_pct) <= resolution_pct,
+       format("contact-scaled %.2f %% (predicted %.2f %%), as printed %.2f %% (predicted %.2f %%), resolution %.2f %%",
+              force.settling_error_pct, predicted_total_pct, literal.settling_error_pct, predicted_printed_pct,
+              resolution_pct)});
   res.claims.push_back({"force overshoots <= 20 %", force.overshoot_pct <= 20.0,
                         format("overshoot %.2f %%", force.overshoot_pct)});
   res.complete = true;

@@ -12,6 +12,7 @@
 #include "control/compliant/information_filter.hpp"
 #include "control/compliant/learning_loop.hpp"
 #include "control/models/spatial.hpp"
+#include "tests/support/alloc_trap.hpp"
 
 namespace motion::control {
 namespace {
@@ -62,6 +63,35 @@ TEST(BandedInformationFilter, EqualsADenseSolveOnASmallCase) {
   const Eigen::VectorXd expected = dense_info.ldlt().solve(dense_vec);
   EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_GT(expected.cwiseAbs().maxCoeff(), 1e-3);  // a non-trivial answer
+}
+
+TEST(BandedInformationFilter, SolvesALongSequenceInBandStorageWithoutAllocating) {
+  // 3 × 20 000 unknowns: a dense information matrix would take 29 GB, more than this machine
+  // has, so the solve can only succeed in band storage. Its answer is checked against the
+  // normal equations Y x = y, evaluated from the band; the solve itself never allocates.
+  std::mt19937_64 rng(7);
+  const Eigen::Index p = 3, blocks = 20000, w = 4;
+  BandedInformationFilter filter(p, blocks, w);
+  filter.reset(1e-6);
+  std::vector<Eigen::MatrixXd> h;
+  for (Eigen::Index j = 0; j <= w; ++j) h.push_back(random_matrix(p, p, rng));
+  h[0] += 4.0 * Eigen::MatrixXd::Identity(p, p);
+  filter.add_stationary_observations(h, random_matrix(p, blocks, rng), Eigen::MatrixXd::Identity(p, p));
+  const Eigen::Index n = p * blocks, kd = p * (w + 1) - 1;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  test::arm_alloc_trap();
+  const bool ok = filter.solve(x);
+  EXPECT_EQ(test::disarm_alloc_trap(), 0u);
+  ASSERT_TRUE(ok);
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double yx = 0.0;
+    for (Eigen::Index j = std::max<Eigen::Index>(0, i - kd); j <= std::min<Eigen::Index>(n - 1, i + kd); ++j) {
+      yx += filter.information(i, j) * x[j];
+    }
+    worst = std::max(worst, std::abs(yx - filter.information_vector()[i]));
+  }
+  EXPECT_LT(worst, 1e-9 * filter.information_vector().cwiseAbs().maxCoeff());
 }
 
 TEST(BandedInformationFilter, RefusesAMatrixThatIsNotPositiveDefinite) {
