@@ -111,6 +111,8 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
     }
   }
   if (!robot_level.ok) return res;
+  res.notes.push_back(format("robot level filter kept: the one run at iteration %d (the least training error)",
+                             robot_level.kept_step));
   const PreviewFilter& kr = robot_level.filter;
   res.feedforward.robot_level = kr;
 

@@ -1,6 +1,7 @@
 #include "control/compliant/learning_loop.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace motion::control {
 
@@ -62,7 +63,19 @@ FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eig
     if (!refused) filter = *step.next.filter;
     out.steps.push_back(std::move(step));
     if (refused) return out;
-    out.filter = filter;
+  }
+  // Each step's filter was run on every trajectory: keep the one that tracked best. Without a
+  // learning filter the regression can overshoot once the model's error dominates what is
+  // left, and a measured run is the only judge that does not share the model's error.
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < out.steps.size(); ++j) {
+    double total = 0.0;
+    for (double e : out.steps[j].error_rms) total += e * e;
+    if (total < best) {
+      best = total;
+      out.filter = out.steps[j].filter;
+      out.kept_step = static_cast<int>(j);
+    }
   }
   out.ok = true;
   return out;

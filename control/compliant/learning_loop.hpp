@@ -41,7 +41,10 @@ struct FilterLearningStep {
 
 struct FilterLearning {
   std::vector<FilterLearningStep> steps;
-  PreviewFilter filter;     ///< the last filter that was regressed (identity if none was)
+  /// When ok: of the filters run, the one whose runs tracked best (least Σ error_rms² over the
+  /// trajectories); otherwise the identity.
+  PreviewFilter filter;
+  int kept_step = 0;        ///< the step whose filter that is
   bool ok = false;          ///< false: a regression was refused (see steps.back().next)
 };
 
