@@ -100,8 +100,35 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   robot_correction.prior_information = std::pow(encoder_sigma / opt.prior_sigma_m, 2);
   const std::vector<Eigen::MatrixXd> robot_training = {shifted(axis_by_axis(sc), -offset), chirp_q};
   const TestRun robot_run = [&](const Eigen::MatrixXd& command) { return shifted(run(command).arm(), -offset); };
+  // Where the FIR model can be trusted, measured as for the end-effector level below: its
+  // response against a multisine on the commands, and the robot level's Q from it.
+  const Multisine ms = default_multisine(period);
+  QFilter robot_q{0.0, period};
+  {
+    std::vector<Eigen::MatrixXd> in, out;
+    for (int axis = 0; axis < 3; ++axis) {
+      in.push_back(shifted(multisine_signal(ms, axis, 2, period), q0));
+      out.push_back(robot_run(in.back()));
+    }
+    const std::vector<double> rho = relative_model_error(*fir.model, ms, measured_response(ms, in, out, 2, period), period);
+    robot_q.cutoff_hz = learning_cutoff_hz(ms, rho, opt.contraction);
+    double first_bad = -1.0;
+    for (std::size_t i = 0; i < rho.size() && first_bad < 0.0; ++i) {
+      if (rho[i] >= 1.0) first_bad = ms.frequencies_hz[i];
+    }
+    res.notes.push_back(format("FIR model against a 0.5-%.0f Hz multisine: ||I - G^-1 G_measured|| first reaches 1 at %.1f Hz; "
+                               "robot level Q cut off at %.1f Hz",
+                               ms.frequencies_hz.back(), first_bad, robot_q.cutoff_hz));
+    add("robot_model_validation", 0, "first_divergent_hz", first_bad);
+    add("robot_model_validation", 0, "learning_cutoff_hz", robot_q.cutoff_hz);
+  }
+  if (!(robot_q.cutoff_hz > 0.0)) {
+    res.notes.push_back("no learning band for the robot level: the FIR model is wrong at every measured frequency");
+    return res;
+  }
   const FilterLearning robot_level = learn_preview_filter(*fir.model, robot_training, 0, opt.robot_filter_future,
-                                                          opt.robot_iterations, robot_run, robot_correction);
+                                                          opt.robot_iterations, robot_run, robot_correction,
+                                                          kDefaultMaxCondition, robot_q);
   for (std::size_t j = 0; j < robot_level.steps.size(); ++j) {
     add("robot_level", static_cast<int>(j), "rms_error_mm", 1e3 * robot_level.steps[j].error_rms[0]);
     add("robot_level", static_cast<int>(j), "chirp_rms_error_mm", 1e3 * robot_level.steps[j].error_rms[1]);
@@ -129,7 +156,6 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
 
   // Where the model can be trusted: its response against a multisine measured through the same
   // levels, and the learning loop's Q from it (every measured frequency contracts by 1/2).
-  const Multisine ms = default_multisine(period);
   std::vector<Eigen::MatrixXd> ms_in, ms_out;
   for (int axis = 0; axis < 3; ++axis) {
     ms_in.push_back(shifted(multisine_signal(ms, axis, 2, period), start_tcp(sc)));

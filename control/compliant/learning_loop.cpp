@@ -35,7 +35,7 @@ std::vector<LearningStep> learn_command(const ArxModel& model, const Eigen::Matr
 
 FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eigen::MatrixXd>& desired, int past,
                                     int future, int iterations, const TestRun& run, const CorrectionOptions& options,
-                                    double max_condition) {
+                                    double max_condition, const QFilter& q) {
   FilterLearning out;
   PreviewFilter filter = PreviewFilter::identity(model.inputs(), past, future);
   out.filter = filter;
@@ -52,7 +52,7 @@ FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eig
         out.steps.push_back(std::move(step));
         return out;
       }
-      records.push_back({q_d, command + c.delta});
+      records.push_back({q_d, command + q.apply(c.delta)});
     }
     if (it == iterations) {
       out.steps.push_back(std::move(step));

@@ -51,11 +51,12 @@ struct FilterLearning {
 /// The robot level's iteration (the reference scheme's second level): each desired trajectory q_d runs
 /// through the current filter, Δ from eq. 7 on the FIR model gives the command that would have
 /// tracked q_d without delay, and the filter (eq. 5: `past` = 0, `future` = n) is regressed
-/// anew from every trajectory's (q_d, q_c + Δ). `iterations` regressions after the identity
-/// filter's runs. Set-up code.
+/// anew from every trajectory's (q_d, q_c + Q Δ). `iterations` regressions after the identity
+/// filter's runs. Q (default: none) keeps each correction to the band where the model is
+/// right, as in learn_command(). Set-up code.
 FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eigen::MatrixXd>& desired, int past,
                                     int future, int iterations, const TestRun& run, const CorrectionOptions& options,
-                                    double max_condition = kDefaultMaxCondition);
+                                    double max_condition = kDefaultMaxCondition, const QFilter& q = QFilter{});
 
 /// RMS over every entry of a matrix (0 for an empty one).
 double rms(const Eigen::MatrixXd& m);
