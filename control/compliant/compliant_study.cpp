@@ -15,7 +15,7 @@ namespace motion::control {
 namespace {
 
 __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[256];
+  char buf[512];
   va_list args;
   va_start(args, fmt);
   std::vsnprintf(buf, sizeof buf, fmt, args);
@@ -61,6 +61,20 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   auto add = [&](const std::string& experiment, int iteration, const std::string& metric, double value) {
     res.rows.push_back({experiment, iteration, metric, value});
   };
+
+  {
+    const CompliantMountParams& m = sc.robot.mount;
+    const ServoParams& v = sc.robot.servo;
+    res.notes.push_back(format(
+        "cell: Cartesian gantry (%.0f/%.0f/%.0f kg), servo P(%.0f 1/s)-PI at %.0f Hz behind a %.0f Hz interface, %d cycles "
+        "of delay; %.1f kg tool on a 6-D mount (%.3g N/m, %.3g N m/rad, %.1f %% damping), CoM (%.0f, %.0f, %.0f) mm from "
+        "the compliance centre; sensor noise %.3g um / %.3g urad",
+        sc.robot.gantry.moving_mass_kg.x(), sc.robot.gantry.moving_mass_kg.y(), sc.robot.gantry.moving_mass_kg.z(),
+        v.position_gain_1_s, v.ticks_per_interface / v.interface_period_s, 1.0 / v.interface_period_s, v.delay_cycles,
+        m.tool_mass_kg, m.stiffness_n_m.z(), m.rotational_stiffness_nm_rad.y(),
+        100.0 * m.damping_n_s_m.z() / (2.0 * std::sqrt(m.stiffness_n_m.z() * m.tool_mass_kg)), 1e3 * m.com_m.x(),
+        1e3 * m.com_m.y(), 1e3 * m.com_m.z(), 1e6 * sc.robot.sensor.noise_m, 1e6 * sc.robot.sensor.noise_rad));
+  }
 
   // Tare at rest in free space: the mean reading carries the tool's weight.
   robot.sensor().tare(run(q0.replicate(1, 100)).displacement().rowwise().mean());

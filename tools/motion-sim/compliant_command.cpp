@@ -104,13 +104,10 @@ int run(const CompliantOptions& opt) {
   const std::string br = md ? "  \n" : "\n";
   std::ostream& out = std::cout;
   out << c << "motion-sim compliant: force control through a compliant sensor and the adaptive feedforward" << br
-      << c << "cell: Cartesian 3-axis gantry, servo P(50 1/s)-PI at 1 kHz behind a 250 Hz interface with 3 cycles of delay;"
-      << " 4 kg tool on a 6-D mount (4e4 N/m, 150 N m/rad, 3 % damping), CoM beside and below the compliance centre" << br
       << c << "interface low-pass: " << (opt.interface_filter_ms > 0.0 ? number(opt.interface_filter_ms) + " ms" : "none")
       << br
       << c << "end-effector IIR order n_a = n_b = " << opt.tool_order << br
-      << c << "every model below is identified from the cell's own runs; sensor noise 1 um / 10 urad, seed " << opt.seed
-      << br;
+      << c << "every model below is identified from the cell's own runs; seed " << opt.seed << br;
   for (const auto& n : r.notes) out << c << n << br;
   if (md) {
     out << "\n| experiment | iteration | metric | value |\n|---|---|---|---|\n";
