@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "tools/motion-sim/compliant_command.hpp"
 #include "tools/motion-sim/delta_command.hpp"
 #include "tools/motion-sim/flexible_command.hpp"
 #include "tools/motion-sim/impedance_command.hpp"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_tracking_command(app);
   add_flexible_command(app);
+  add_compliant_command(app);
   add_delta_command(app);
   add_impedance_command(app);
   try {
