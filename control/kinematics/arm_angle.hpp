@@ -18,12 +18,16 @@ namespace motion::control {
 struct ArmAngle {
   KinematicsStatus status = KinematicsStatus::kOk;
   double theta_rad = 0.0;
+  double cos_theta = 1.0;  ///< cos θ and sin θ, for the velocity level without more trigonometry
+  double sin_theta = 0.0;
   /// C / √(A² + B²) in [−1, 1]: ±1 where both roots meet (the arm's serial singularity).
   double reach_ratio = 0.0;
 };
 
 /// Solves one arm. `d` = platform joint − shoulder (m), `a` the arm's horizontal unit vector.
-/// Out of reach (|C| > √(A² + B²)) is a status, never NaN. RT-safe.
+/// Out of reach (|C| > √(A² + B²)) is a status, never NaN. With cos β = A/ρ, sin β = B/ρ,
+/// cos α = C/ρ and sin α = √(1 − cos² α), θ = β + α costs one square root and one atan2.
+/// RT-safe.
 inline ArmAngle solve_arm_angle(const Vec3& d, const Vec3& a, double upper_arm_m, double forearm_m) noexcept {
   ArmAngle out;
   const double big_a = 2.0 * upper_arm_m * d.dot(a);
@@ -48,10 +52,10 @@ inline ArmAngle solve_arm_angle(const Vec3& d, const Vec3& a, double upper_arm_m
     return out;
   }
   k = std::fmin(1.0, std::fmax(-1.0, k));
-  double theta = std::atan2(big_b, big_a) + std::acos(k);
-  constexpr double kPi = 3.14159265358979323846;
-  if (theta > kPi) theta -= 2.0 * kPi;
-  out.theta_rad = theta;
+  const double cb = big_a / rho, sb = big_b / rho, sa = std::sqrt(1.0 - k * k);
+  out.cos_theta = cb * k - sb * sa;
+  out.sin_theta = sb * k + cb * sa;
+  out.theta_rad = std::atan2(out.sin_theta, out.cos_theta);
   out.reach_ratio = k;
   return out;
 }

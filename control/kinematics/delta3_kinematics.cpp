@@ -95,16 +95,18 @@ KinematicsStatus Delta3Kinematics::maps(const Vec3& p, const Vec3& theta, const 
 
 KinematicsStatus Delta3Kinematics::inverse_motion(const Vec3& p, const Vec3& p_dot, const Vec3& p_ddot,
                                                   Delta3Motion& out) const noexcept {
-  if (!p_dot.allFinite() || !p_ddot.allFinite()) return KinematicsStatus::kNonFinite;
-  KinematicsStatus s = inverse_position(p, out.theta);
-  if (s != KinematicsStatus::kOk) return s;
+  if (!p.allFinite() || !p_dot.allFinite() || !p_ddot.allFinite()) return KinematicsStatus::kNonFinite;
   const double lu = g_.upper_arm_m;
   const double serial_floor = 1e-12 * lu * g_.forearm_m;
   for (int i = 0; i < 3; ++i) {
-    const double c = std::cos(out.theta[i]), sn = std::sin(out.theta[i]);
+    const Vec3 d = p + (g_.platform_radius_m - g_.base_radius_m) * u_[i];
+    const ArmAngle arm = solve_arm_angle(d, u_[i], lu, g_.forearm_m);
+    if (arm.status != KinematicsStatus::kOk) return arm.status;
+    if (arm.theta_rad < g_.joint_min_rad || arm.theta_rad > g_.joint_max_rad) return KinematicsStatus::kOutsideLimits;
+    const double c = arm.cos_theta, sn = arm.sin_theta;
     const Vec3 e_rel = lu * (c * u_[i] + Vec3(0.0, 0.0, sn));
     const Vec3 t = lu * (-sn * u_[i] + Vec3(0.0, 0.0, c));
-    const Vec3 w = p + (g_.platform_radius_m - g_.base_radius_m) * u_[i] - e_rel;
+    const Vec3 w = d - e_rel;
     const double wt = w.dot(t);
     if (std::abs(wt) < serial_floor) return KinematicsStatus::kSingular;
     const double rate = w.dot(p_dot) / wt;
@@ -112,6 +114,7 @@ KinematicsStatus Delta3Kinematics::inverse_motion(const Vec3& p, const Vec3& p_d
     // w·ṫ θ̇ with ṫ = −(elbow − shoulder) θ̇.
     out.theta_ddot[i] = (w.dot(p_ddot) + w_dot.squaredNorm() + w.dot(e_rel) * rate * rate) / wt;
     out.theta_dot[i] = rate;
+    out.theta[i] = arm.theta_rad;
     out.jx.row(i) = w.transpose();
     out.jtheta[i] = wt;
   }

@@ -38,7 +38,8 @@ struct Delta3Motion {
 /// min(σ_min/σ_max of J_x with unit rows, minᵢ |ŵᵢ·t̂ᵢ|), 1 at best, 0 at a singularity.
 ///
 /// Every method after construction is noexcept, allocation-free and RT-safe; `seed` of
-/// inverse() is not needed (the branch is fixed). One instance per thread.
+/// inverse() is not needed (the branch is fixed). A joint vector that is not of size 3 is
+/// refused as kNonFinite. One instance per thread.
 class Delta3Kinematics final : public Kinematics {
  public:
   /// Throws std::invalid_argument naming the problem (delta3_geometry_problem).
@@ -67,7 +68,8 @@ class Delta3Kinematics final : public Kinematics {
   /// Inverse kinematics at the position, velocity and acceleration level in one pass. The
   /// velocity map is diagonal in this direction: J_x ṗ = J_θ θ̇ gives θ̇ᵢ = wᵢ·ṗ / (wᵢ·tᵢ), and
   /// its derivative θ̈ᵢ = (wᵢ·p̈ + |ẇᵢ|² − wᵢ·ṫᵢ θ̇ᵢ) / (wᵢ·tᵢ): no matrix to invert.
-  /// kSingular where an arm is at its serial singularity (wᵢ·tᵢ = 0) or J_x is singular.
+  /// kSingular where an arm is at its serial singularity (wᵢ·tᵢ = 0) or J_x is singular; on
+  /// any status but kOk `out` is partly written and meaningless.
   KinematicsStatus inverse_motion(const Vec3& p, const Vec3& p_dot, const Vec3& p_ddot, Delta3Motion& out) const noexcept;
   /// The measure above at a consistent pair (p = FK(θ)).
   double singularity_measure(const Vec3& p, const Vec3& theta) const noexcept;

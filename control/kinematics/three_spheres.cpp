@@ -13,7 +13,7 @@ KinematicsStatus intersect_three_spheres(const Vec3& c0, const Vec3& c1, const V
   const double n2 = n.squaredNorm();
   if (!std::isfinite(n2) || !std::isfinite(r)) return KinematicsStatus::kNonFinite;
   // Collinear centres: |a × b| small against |a||b| (the sine of the triangle's angle at c0).
-  if (n2 <= 1e-24 * a.squaredNorm() * b.squaredNorm() || n2 == 0.0) return KinematicsStatus::kSingular;
+  if (n2 <= 1e-24 * a.squaredNorm() * b.squaredNorm()) return KinematicsStatus::kSingular;
   const Vec3 to_centre = (a.squaredNorm() * b.cross(n) + b.squaredNorm() * n.cross(a)) / (2.0 * n2);
   const double h2 = r * r - to_centre.squaredNorm();
   if (h2 < 0.0) return KinematicsStatus::kUnreachable;

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/LU>
+#include <Eigen/LU>  // the fixed-size 3×3 inverse
 
 namespace motion::control {
 namespace {
@@ -85,7 +85,7 @@ KinematicsStatus Delta3RigidModel::inverse_dynamics_task(const Delta3Motion& mot
                                                          Vec3& tau) const noexcept {
   const double grav = inertia_.gravity_m_s2;
   const Vec3 force = platform_kg_ * (p_ddot + Vec3(0.0, 0.0, grav));
-  const Vec3 y = motion.jx.transpose().partialPivLu().solve(force);
+  const Vec3 y = motion.jx.transpose().inverse() * force;  // J_x is not singular: inverse_motion checked
   if (!y.allFinite()) return KinematicsStatus::kSingular;
   for (int i = 0; i < 3; ++i) {
     tau[i] = arm_inertia_ * motion.theta_ddot[i] + arm_moment_ * grav * std::cos(motion.theta[i]) + motion.jtheta[i] * y[i];
