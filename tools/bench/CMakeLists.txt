@@ -10,7 +10,7 @@ find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 
-add_executable(motion-bench main.cpp dynamics_bench.cpp control_cycle_bench.cpp kdl_chain.cpp)
+add_executable(motion-bench main.cpp dynamics_bench.cpp control_cycle_bench.cpp kdl_chain.cpp delta_bench.cpp delta3_reference.cpp hexa_minpack_fk.cpp)
 target_link_libraries(motion-bench PRIVATE motion_control motion_control_io benchmark::benchmark
   ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} motion_warnings)
 target_include_directories(motion-bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})

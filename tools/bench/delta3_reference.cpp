@@ -6,7 +6,6 @@ namespace motion::bench {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kStep = 1e-6;  // central-difference step (rad)
 
 Eigen::Vector3d radial(int arm) {
   const double phi = 2.0 * kPi * arm / 3.0;
@@ -72,34 +71,39 @@ bool PlainDelta3::fk(const Eigen::VectorXd& theta, Eigen::VectorXd& p) const {
   return true;
 }
 
-Eigen::MatrixXd PlainDelta3::jacobian(const Eigen::VectorXd& theta) const {
-  Eigen::MatrixXd j(3, 3);
-  Eigen::VectorXd a, b;
-  for (int c = 0; c < 3; ++c) {
-    Eigen::VectorXd tp = theta, tm = theta;
-    tp[c] += kStep;
-    tm[c] -= kStep;
-    fk(tp, a);
-    fk(tm, b);
-    j.col(c) = (a - b) / (2.0 * kStep);
-  }
-  return j;
-}
-
 bool PlainDelta3::cycle(const Eigen::VectorXd& p, const Eigen::VectorXd& pd, const Eigen::VectorXd& pdd,
-                        Eigen::VectorXd& theta, Eigen::VectorXd& tau) const {
-  if (!ik(p, theta)) return false;
-  const Eigen::MatrixXd j = jacobian(theta);
-  const Eigen::MatrixXd j_inv = j.inverse();
-  const Eigen::VectorXd theta_dot = j_inv * pd;
-  const double h = 1e-5;
-  const Eigen::VectorXd jdot_qd = (jacobian(theta + h * theta_dot) - jacobian(theta - h * theta_dot)) / (2.0 * h) * theta_dot;
-  const Eigen::VectorXd theta_ddot = j_inv * (pdd - jdot_qd);
-  const double lu = g_.upper_arm_m, grav = m_.gravity_m_s2, mp = m_.platform_total_kg();
+                        PlainDelta3Cycle& out) const {
+  if (!ik(p, out.theta)) return false;
+  const double lu = g_.upper_arm_m;
+  // Rows of the constraint Jacobians: J_x row i = wᵢᵀ, J_θ = diag(wᵢ·tᵢ), tᵢ = ∂elbowᵢ/∂θᵢ.
+  Eigen::MatrixXd jx(3, 3), jtheta = Eigen::MatrixXd::Zero(3, 3);
+  Eigen::MatrixXd w(3, 3), t(3, 3), lever(3, 3);  // one arm per column; lever = elbow − shoulder
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d u = radial(i);
+    const double c = std::cos(out.theta[i]), s = std::sin(out.theta[i]);
+    lever.col(i) = lu * (c * u + Eigen::Vector3d(0.0, 0.0, s));
+    t.col(i) = lu * (-s * u + Eigen::Vector3d(0.0, 0.0, c));
+    w.col(i) = p + g_.platform_radius_m * u - (g_.base_radius_m * u + lever.col(i));
+    jx.row(i) = w.col(i).transpose();
+    jtheta(i, i) = w.col(i).dot(t.col(i));
+  }
+  out.jacobian = jx.partialPivLu().solve(jtheta);
+  out.theta_dot = out.jacobian.partialPivLu().solve(pd);
+  // d²/dt² |wᵢ|² = 0 with ẇᵢ = ṗ − tᵢθ̇ᵢ and ṫᵢ = −leverᵢ θ̇ᵢ:
+  // wᵢ·p̈ = wᵢ·tᵢ θ̈ᵢ + cᵢ, cᵢ = −|ẇᵢ|² − (wᵢ·leverᵢ) θ̇ᵢ², so J̇θ̇ = J_x⁻¹ c.
+  Eigen::VectorXd c(3);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d w_dot = pd - t.col(i) * out.theta_dot[i];
+    c[i] = -w_dot.squaredNorm() - w.col(i).dot(lever.col(i)) * out.theta_dot[i] * out.theta_dot[i];
+  }
+  const Eigen::VectorXd jdot_qd = jx.partialPivLu().solve(c);
+  out.theta_ddot = out.jacobian.partialPivLu().solve(pdd - jdot_qd);
+  const double grav = m_.gravity_m_s2, mp = m_.platform_total_kg();
+  const Eigen::MatrixXd& j = out.jacobian;
   const Eigen::MatrixXd mass = m_.arm_inertia_kgm2(lu) * Eigen::MatrixXd::Identity(3, 3) + mp * j.transpose() * j;
   Eigen::VectorXd g = mp * grav * j.row(2).transpose();
-  for (int i = 0; i < 3; ++i) g[i] += m_.arm_first_moment_kgm(lu) * grav * std::cos(theta[i]);
-  tau = mass * theta_ddot + mp * j.transpose() * jdot_qd + g;
+  for (int i = 0; i < 3; ++i) g[i] += m_.arm_first_moment_kgm(lu) * grav * std::cos(out.theta[i]);
+  out.tau = mass * out.theta_ddot + mp * j.transpose() * jdot_qd + g;
   return true;
 }
 

@@ -1,5 +1,6 @@
-// motion-bench: motiond's dynamics and control cycle against KDL in the same run, with a table
-// of ours, KDL's and their ratio at the end. Google Benchmark's own flags are honoured; the
+// motion-bench: motiond's dynamics and control cycle against KDL, and the delta robots' cycle
+// against their peers (a plain reference, MINPACK), in the same run, with a table of ours, the
+// peer's and their ratio at the end. Google Benchmark's own flags are honoured; the
 // defaults below apply only where the command line does not set the flag.
 #include <benchmark/benchmark.h>
 
@@ -83,28 +84,36 @@ struct Pair {
   const char* label;
   const char* ours;
   const char* peer;
-  double goal;  ///< peer time over ours, at least
+  double goal_ratio;   ///< peer time over ours, at least (0: none)
+  double goal_ours_ns;  ///< our CPU time per call, at most (0: none)
 };
 
 constexpr Pair kPairs[] = {
-    {"RNEA (KDL ChainIdSolver_RNE)", "BM_Rnea", "BM_KdlRnea", 4.0},
-    {"CRBA (KDL ChainDynParam::JntToMass)", "BM_Crba", "BM_KdlCrba", 3.0},
-    {"forward dynamics (KDL ChainFdSolver_RNE)", "BM_ForwardDynamics", "BM_KdlForwardDynamics", 3.0},
+    {"RNEA (KDL ChainIdSolver_RNE)", "BM_Rnea", "BM_KdlRnea", 4.0, 0.0},
+    {"CRBA (KDL ChainDynParam::JntToMass)", "BM_Crba", "BM_KdlCrba", 3.0, 0.0},
+    {"forward dynamics (KDL ChainFdSolver_RNE)", "BM_ForwardDynamics", "BM_KdlForwardDynamics", 3.0, 0.0},
+    {"delta-3 IK+J+dynamics (plain reference)", "BM_Delta3Cycle", "BM_Delta3CyclePlain", 0.0, 1000.0},
+    {"hexa FK Newton-Raphson (MINPACK hybrd)", "BM_HexaFk", "BM_HexaFkMinpack", 0.0, 10000.0},
 };
 
-/// The table: medians of this run, ratio = KDL / ours; the goal is judged on CPU time, which a
+/// The table: medians of this run, ratio = peer / ours; goals are judged on CPU time, which a
 /// descheduled process does not accrue.
 void print_table(std::FILE* out, const MedianCollector& c) {
-  std::fprintf(out, "\n%-42s %10s %10s %10s %10s %8s  %s\n", "median, ns per call", "ours cpu", "KDL cpu",
-               "ours wall", "KDL wall", "ratio", "goal (cpu ratio)");
+  std::fprintf(out, "\n%-42s %10s %10s %10s %10s %8s  %s\n", "median, ns per call", "ours cpu", "peer cpu",
+               "ours wall", "peer wall", "ratio", "goal (cpu)");
   for (const Pair& p : kPairs) {
     const MedianCollector::Times* a = c.find(p.ours);
     const MedianCollector::Times* b = c.find(p.peer);
     if (a == nullptr || b == nullptr) continue;
     const double ratio = b->cpu_ns / a->cpu_ns;
-    std::fprintf(out, "%-42s %10.1f %10.1f %10.1f %10.1f %7.2fx  >= %.1fx %s (wall %.2fx)\n", p.label, a->cpu_ns,
-                 b->cpu_ns, a->wall_ns, b->wall_ns, ratio, p.goal, ratio >= p.goal ? "met" : "NOT met",
-                 b->wall_ns / a->wall_ns);
+    char goal[64];
+    if (p.goal_ratio > 0.0) {
+      std::snprintf(goal, sizeof goal, ">= %.1fx %s", p.goal_ratio, ratio >= p.goal_ratio ? "met" : "NOT met");
+    } else {
+      std::snprintf(goal, sizeof goal, "<= %.0f ns %s", p.goal_ours_ns, a->cpu_ns <= p.goal_ours_ns ? "met" : "NOT met");
+    }
+    std::fprintf(out, "%-42s %10.1f %10.1f %10.1f %10.1f %7.2fx  %s (wall %.2fx)\n", p.label, a->cpu_ns, b->cpu_ns,
+                 a->wall_ns, b->wall_ns, ratio, goal, b->wall_ns / a->wall_ns);
   }
   if (const MedianCollector::Times* cycle = c.find("BM_ControlCycle")) {
     std::fprintf(out, "%-42s %10.1f %10s %10.1f %10s %8s  <= 2000 ns %s\n", "6-axis control cycle", cycle->cpu_ns,
