@@ -1,9 +1,11 @@
 # Task space and the delta robots: kinematics, delta dynamics, Cartesian paths, robot files,
-# and the allocation trap around their cycle-time calls (one executable).
+# the allocation trap around their cycle-time calls, and the benchmarks' peers agreeing with
+# ours (one executable).
 motion_test(kinematics_test LABELS unit
   SOURCES delta3_kinematics_test.cpp hexa_kinematics_test.cpp delta3_dynamics_test.cpp
           cartesian_trajectory_test.cpp delta3_loader_test.cpp kinematics_alloc_test.cpp motion_kin_test.cpp
-          ${PROJECT_SOURCE_DIR}/tools/bench/delta3_reference.cpp
+          bench_peer_agreement_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/delta3_reference.cpp
+          ${PROJECT_SOURCE_DIR}/tools/bench/hexa_minpack_fk.cpp
   LIBS motion_control motion_control_io motion_alloc_trap motion_test_subprocess)
 target_compile_definitions(kinematics_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots"
   MOTION_KIN_PATH="$<TARGET_FILE:motion-kin>")
