@@ -93,7 +93,7 @@ constexpr Pair kPairs[] = {
     {"CRBA (KDL ChainDynParam::JntToMass)", "BM_Crba", "BM_KdlCrba", 3.0, 0.0},
     {"forward dynamics (KDL ChainFdSolver_RNE)", "BM_ForwardDynamics", "BM_KdlForwardDynamics", 3.0, 0.0},
     {"delta-3 IK+J+dynamics (plain reference)", "BM_Delta3Cycle", "BM_Delta3CyclePlain", 0.0, 1000.0},
-    {"hexa FK Newton-Raphson (MINPACK hybrd)", "BM_HexaFk", "BM_HexaFkMinpack", 0.0, 10000.0},
+    {"hexa FK Newton-Raphson (MINPACK hybrj)", "BM_HexaFk", "BM_HexaFkMinpack", 0.0, 10000.0},
 };
 
 /// The table: medians of this run, ratio = peer / ours; goals are judged on CPU time, which a
