@@ -19,13 +19,13 @@ else()
 endif()
 
 # GCC 12 loses, for headers read from a precompiled header, that they are system headers, and
-# then reports libstdc++'s known false -Warray-bounds on std::string concatenation (GCC PR
-# 105329) in the code that inlines it; the same code compiled without the PCH is clean. The test
+# then reports libstdc++'s known false -Warray-bounds and -Wstringop-overflow/-overread on
+# std::string concatenation (GCC PR 105329) in the code that inlines it; the same code compiled without the PCH is clean. The test
 # programs build strings everywhere, so they take this option with the PCH; the libraries are
 # clean without it.
 set(MOTION_PCH_OPTIONS)
 if(MOTION_USE_PCH AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  set(MOTION_PCH_OPTIONS -Wno-array-bounds)
+  set(MOTION_PCH_OPTIONS -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
 
 # motion_eigen_pch(<target>): <target> compiles the Eigen header set; motion_eigen_pch(<target>

@@ -7,6 +7,8 @@
 
 #include <filesystem>
 
+#include <Eigen/Cholesky>
+
 #include "control/identification/identify.hpp"
 #include "control/models/chain_dynamics.hpp"
 #include "control/models/friction.hpp"
