@@ -59,6 +59,7 @@ dds::MotiondDdsSetup make_setup(const config::Config& c) {
     s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
                                  a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
   }
+  s.validation.laws.clear();  // the context's default names pid alone
   for (const config::LawKind law : prepared_laws(c, g)) s.validation.laws.emplace_back(config::word_of(law));
   return s;
 }
