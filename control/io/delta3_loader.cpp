@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "control/io/yaml_reader.hpp"
 #include "control/models/model_error.hpp"
 
 namespace motion::control {
@@ -20,42 +21,14 @@ const std::set<std::string> kKeys = {
 const std::set<std::string> kFrictionKeys = {"viscous_nm_s", "coulomb_nm", "static_nm", "stribeck_velocity_rad_s",
                                              "smoothing_rad_s"};
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  Reader(std::string source, YAML::Node root) : source_(std::move(source)), root_(std::move(root)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    std::ostringstream os;
-    os << source_;
-    if (node.Mark().line >= 0) os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
-    os << ": " << what;
-    throw ModelError(os.str());
-  }
+  Reader(std::string source, YAML::Node root) : YamlReader(std::move(source)), root_(std::move(root)) {}
 
   /// The node that holds `key` (its value), or the root when the key is absent.
   YAML::Node at(const std::string& key) const {
     const YAML::Node n = root_[key];
     return n ? n : root_;
-  }
-
-  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
-    if (!map.IsMap()) fail(map, where + ": expected a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed.count(key) == 0) fail(kv.first, where + ": unknown key '" + key + "'");
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key + ": expected a number");
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, key + ": expected a number");
-    }
-    if (!std::isfinite(v)) fail(node, key + ": must be finite");
-    return v;
   }
 
   double required(const YAML::Node& map, const std::string& key) const {
@@ -118,7 +91,6 @@ class Reader {
   }
 
  private:
-  std::string source_;
   YAML::Node root_;
 };
 

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "control/io/yaml_reader.hpp"
 #include "control/models/model_error.hpp"
 
 namespace motion::control {
@@ -34,55 +35,9 @@ void emit_filter(YAML::Emitter& out, const char* key, const PreviewFilter& f) {
   out << YAML::EndSeq << YAML::EndMap;
 }
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    std::ostringstream os;
-    os << source_;
-    if (node.Mark().line >= 0) os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
-    os << ": " << what;
-    throw ModelError(os.str());
-  }
-
-  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
-    if (!map.IsMap()) fail(map, where + ": expected a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed.count(key) == 0) fail(kv.first, where + ": unknown key '" + key + "'");
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& where) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(map, where + ": missing key '" + key + "'");
-    return node;
-  }
-
-  double number(const YAML::Node& node, const std::string& where) const {
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, where + ": expected a number");
-    }
-    if (!std::isfinite(v)) fail(node, where + ": must be finite");
-    return v;
-  }
-
-  long long integer(const YAML::Node& node, const std::string& where) const {
-    try {
-      return node.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(node, where + ": expected an integer");
-    }
-  }
-
-  std::string text(const YAML::Node& node, const std::string& where) const {
-    if (!node.IsScalar()) fail(node, where + ": expected a string");
-    return node.as<std::string>();
-  }
+  using YamlReader::YamlReader;
 
   Eigen::MatrixXd matrix(const YAML::Node& node, Eigen::Index rows, Eigen::Index cols, const std::string& where) const {
     if (!node.IsSequence() || static_cast<Eigen::Index>(node.size()) != rows) {
@@ -118,8 +73,6 @@ class Reader {
     return f;
   }
 
- private:
-  std::string source_;
 };
 
 }  // namespace

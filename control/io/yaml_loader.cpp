@@ -7,47 +7,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "control/io/yaml_reader.hpp"
 #include "control/models/model_error.hpp"
 
 namespace motion::control {
 namespace {
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    std::ostringstream os;
-    os << source_;
-    if (node.Mark().line >= 0) os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
-    os << ": " << what;
-    throw ModelError(os.str());
-  }
-
-  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
-    if (!map.IsMap()) fail(map, where + ": expected a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed.count(key) == 0) fail(kv.first, where + ": unknown key '" + key + "'");
-    }
-  }
-
-  const YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& where) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(map, where + ": missing key '" + key + "'");
-    return node;
-  }
-
-  double number(const YAML::Node& node, const std::string& where) const {
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, where + ": expected a number");
-    }
-    if (!std::isfinite(v)) fail(node, where + ": must be finite");
-    return v;
-  }
+  using YamlReader::YamlReader;
 
   double number_or(const YAML::Node& map, const std::string& key, double fallback, const std::string& where) const {
     const YAML::Node node = map[key];
@@ -57,11 +25,6 @@ class Reader {
   Vec3 vec3(const YAML::Node& node, const std::string& where) const {
     if (!node.IsSequence() || node.size() != 3) fail(node, where + ": expected a list of 3 numbers");
     return Vec3(number(node[0], where), number(node[1], where), number(node[2], where));
-  }
-
-  std::string text(const YAML::Node& node, const std::string& where) const {
-    if (!node.IsScalar()) fail(node, where + ": expected a string");
-    return node.as<std::string>();
   }
 
   ChainJointSpec joint(const YAML::Node& node, std::size_t index) const {
@@ -125,11 +88,8 @@ class Reader {
     if (!joints.IsSequence()) fail(joints, "joints: expected a list");
     std::vector<ChainJointSpec> specs;
     for (std::size_t i = 0; i < joints.size(); ++i) specs.push_back(joint(joints[i], i));
-    return ChainModel(name, specs, gravity, source_);
+    return ChainModel(name, specs, gravity, source());
   }
-
- private:
-  std::string source_;
 };
 
 }  // namespace
