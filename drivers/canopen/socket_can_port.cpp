@@ -126,21 +126,10 @@ bool SocketCanPort::refill() noexcept {
 }
 
 void SocketCanPort::calibrate_offset() noexcept {
-  // The wall-clock read bracketed by two monotonic reads: the offset is good to half the bracket.
-  // Where a system call is slow (user-mode Linux: tens of µs) the bracket varies from read to
-  // read, and every change of the offset would shift the frame times against a node's clock. So
-  // the offset changes only for a tighter bracket, or when the wall clock has moved by more than
-  // kOffsetFollow (a step, or an NTP slew adding up): frame times stay steady to a few µs.
   const rt::Nanos m1 = rt::monotonic_now();
   const rt::Nanos real = rt::realtime_now();
   const rt::Nanos m2 = rt::monotonic_now();
-  const rt::Nanos window = m2 - m1;
-  const rt::Nanos offset = real - (m1 + window / 2);
-  const rt::Nanos change = offset > realtime_offset_ ? offset - realtime_offset_ : realtime_offset_ - offset;
-  if (offset_window_ == 0 || window < offset_window_ || (change > kOffsetFollow && window < kOffsetFollow)) {
-    realtime_offset_ = offset;
-    offset_window_ = window > 0 ? window : 1;
-  }
+  realtime_offset_.offer(m1, real, m2);
 }
 
 bool SocketCanPort::receive(CanFrame& frame) noexcept {
@@ -178,7 +167,7 @@ bool SocketCanPort::receive(CanFrame& frame) noexcept {
         calibrate_offset();
         offset_taken_real_ = real;
       }
-      frame.rx_ns = real - realtime_offset_;
+      frame.rx_ns = real - realtime_offset_.offset();
     }
   }
   if (frame.rx_ns == 0) frame.rx_ns = rt::monotonic_now();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "drivers/canopen/can_port.hpp"
+#include "drivers/canopen/wall_clock_offset.hpp"
 
 namespace motion::drivers::canopen {
 
@@ -54,12 +55,11 @@ class SocketCanPort final : public CanPort {
   std::array<std::array<char, 64>, kBatch> rx_control_{};
   std::size_t rx_count_ = 0, rx_next_ = 0;
   bool rx_short_batch_ = false;  ///< the last recvmmsg returned fewer than kBatch frames
-  // CLOCK_REALTIME − CLOCK_MONOTONIC, refreshed at most every 100 ms of frame time: the kernel
-  // stamps frames on REALTIME, the cycle works on MONOTONIC.
-  rt::Nanos realtime_offset_ = 0;
+  // CLOCK_REALTIME − CLOCK_MONOTONIC, measured again at most every 100 ms of frame time (or at
+  // once when the frame stamps go backwards): the kernel stamps frames on REALTIME, the cycle
+  // works on MONOTONIC.
+  WallClockOffset realtime_offset_;
   rt::Nanos offset_taken_real_ = 0;
-  rt::Nanos offset_window_ = 0;  ///< the bracket of the kept offset measurement
-  static constexpr rt::Nanos kOffsetFollow = 100 * rt::kNanosPerMicro;
   void calibrate_offset() noexcept;
 };
 

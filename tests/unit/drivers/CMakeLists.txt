@@ -7,7 +7,7 @@ motion_test(cia402_test LABELS unit
   LIBS motion_drivers)
 motion_test(canopen_test LABELS unit
   SOURCES canopen_sdo_test.cpp canopen_pdo_test.cpp canopen_messages_test.cpp
-          canopen_bus_load_test.cpp canopen_clock_sync_test.cpp
+          canopen_bus_load_test.cpp canopen_clock_sync_test.cpp canopen_wall_clock_offset_test.cpp
   LIBS motion_drivers)
 motion_test(canopen_bus_test LABELS unit
   SOURCES canopen_bus_test.cpp
