@@ -108,10 +108,23 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   print_summary(m, s, *bus);
   const long op = m.first([](const CycleRecord& r) { return r.phase == drivers::ethercat::StartupPhase::kOperational; });
   ASSERT_GE(op, 0) << "never in OP: " << m.events.describe();
-  // SYNC0 lead + the DC lock's cycles + the ESM round trips, plus lost frames (each costs a cycle).
-  const long bound = static_cast<long>(t.params.sync0_lead_ns / period + t.params.dc_lock_cycles + 10 +
-                                       bus->diagnostics().frames_lost);
-  EXPECT_LE(op, bound);
+  // OP follows dc_lock_cycles in a row in SAFE-OP with the phase error under its threshold and the
+  // frame back; a cycle that breaks the run (a late wake pulls the error out, a frame is lost)
+  // starts the count again. So: from the SYNC0 lead or the last break, whichever is later, the
+  // lock's cycles plus the ESM round trips.
+  const auto& rec = m.records();
+  long run_start = static_cast<long>(t.params.sync0_lead_ns / period);
+  int restarts = 0;
+  for (long k = 0; k < op; ++k) {
+    const CycleRecord& r = rec[static_cast<std::size_t>(k)];
+    const bool holds = std::abs(r.phase_error_ns) < static_cast<double>(t.params.dc_lock_threshold_ns) && r.fresh;
+    if (r.phase == drivers::ethercat::StartupPhase::kSafeOp && !holds && k + 1 > run_start) {
+      run_start = k + 1;
+      ++restarts;
+    }
+  }
+  if (restarts > 0) std::printf("[ load ] the DC lock's run of %u cycles restarted %d times before OP\n", t.params.dc_lock_cycles, restarts);
+  EXPECT_LE(op, run_start + static_cast<long>(t.params.dc_lock_cycles) + 10);
   const long on = m.first([](const CycleRecord& r) { return enabled(r.sw[0]) && enabled(r.sw[1]); });
   ASSERT_GE(on, op);
   EXPECT_LE(on - op, 10) << "shutdown, switch on, enable operation: three exchanges";
@@ -135,7 +148,6 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   double worst = 0.0;
   std::size_t used = 0, skipped = 0;
   const double lag = 0.3 * 2.0 * M_PI * 1.0 * 3.0 * rt::to_seconds(period);
-  const auto& rec = m.records();
   for (std::size_t k = static_cast<std::size_t>(on) + 200; k + 4 < m.cycles_run(); ++k) {
     bool clean = true;
     // A cycle that woke more than T/2 late sends its frame after the next SYNC0: its target acts
