@@ -11,13 +11,17 @@
 #include "control/environment/force_torque_sensor.hpp"
 #include "control/environment/wrench.hpp"
 #include "control/estimation/velocity_observer.hpp"
+#include "control/io/delta3_loader.hpp"
 #include "control/io/urdf_loader.hpp"
 #include "control/io/yaml_loader.hpp"
+#include "control/kinematics/delta3_kinematics.hpp"
 #include "control/kinematics/serial_kinematics.hpp"
 #include "control/laws/cartesian_impedance.hpp"
 #include "control/models/chain_dynamics.hpp"
+#include "control/models/delta3_rigid_model.hpp"
 #include "control/plants/chain_plant.hpp"
 #include "control/plants/contact_plant.hpp"
+#include "control/plants/delta3_plant.hpp"
 
 namespace motion::sim {
 namespace {
@@ -32,8 +36,11 @@ constexpr double kPlantStep = 1e-4;       // plant step inside a period (s)
 constexpr double kEncoderCounts = 131072.0;
 constexpr double kObserverBandwidth = 300.0;  // rad/s, ωo·T = 0.3
 
-// The target impedance, from ωn and ζ: translation M = 3 kg, K = 2000 N/m (ωn = 25.8 rad/s);
-// rotation M = 0.05 kg m², K = 50 N m/rad (ωn = 31.6 rad/s); ζ = 0.7 on every axis.
+// The target impedance, from ωn and ζ. The UR5: translation M = 3 kg, K = 2000 N/m
+// (ωn = 25.8 rad/s), rotation M = 0.05 kg m², K = 50 N m/rad (ωn = 31.6 rad/s). The delta gets
+// the same translational ωn and the same inertia shaping: M is the share of its own task
+// inertia along z at the start that the UR5's 3 kg is of the UR5's (kMassShare), K = M ωn².
+// ζ = 0.7 on every axis.
 constexpr double kMassT = 3.0, kStiffT = 2000.0, kMassR = 0.05, kStiffR = 50.0, kZeta = 0.7;
 constexpr double kForceBandwidth = 2.0;  // rad/s: ωn/12.9, inside the rule ωf ≤ ωn/5
 
@@ -48,13 +55,15 @@ constexpr double kTableFrictionSpeed = 0.05;  // m/s
 constexpr std::uint32_t kTareSamples = 100;
 constexpr double kStep = 0.01;         // free-space step of x_ref along z (m)
 constexpr double kDepth = 0.005;       // x_ref behind the surface (m)
-constexpr double kForceTarget = 15.0;  // N
+constexpr double kForceTarget = 15.0;  // N, the UR5's; the delta's is kForceShare of its series-spring force
 constexpr double kProbe = 0.1;         // tool length beyond the flange (m)
 
 // Joint friction of the plant that the law's model leaves out.
 constexpr double kViscous = 0.2, kCoulomb = 0.05;
 
 const double kStartPose[6] = {0.0, -1.2, 1.6, -1.97, -std::numbers::pi / 2, 0.0};
+// The delta: the platform at the centre of the report's circle, the sensor under it.
+const Vec3 kDeltaStart(0.0, 0.0, -0.6);
 
 Eigen::Isometry3d flange_in_wrist() {
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();  // tool0 of ur5.urdf
@@ -76,10 +85,18 @@ control::SerialKinematicsConfig tool_kinematics() {
   return c;
 }
 
-control::ImpedanceConfig law_config(control::WrenchSource source, const JointVector& limits) {
+/// The target per task axis: translation, then (where the task has them) rotation.
+struct Target {
+  double mass_t = kMassT, stiff_t = kStiffT, mass_r = kMassR, stiff_r = kStiffR;
+  double force_n = kForceTarget;
+  control::ImpedanceAxis translation() const { return {mass_t, 2.0 * kZeta * std::sqrt(stiff_t * mass_t), stiff_t}; }
+};
+
+control::ImpedanceConfig law_config(control::WrenchSource source, const JointVector& limits, const Target& t,
+                                    Eigen::Index task_dim) {
   control::ImpedanceConfig c;
-  for (Eigen::Index i = 0; i < 6; ++i) {
-    const double m = i < 3 ? kMassT : kMassR, k = i < 3 ? kStiffT : kStiffR;
+  for (Eigen::Index i = 0; i < task_dim; ++i) {
+    const double m = i < 3 ? t.mass_t : t.mass_r, k = i < 3 ? t.stiff_t : t.stiff_r;
     c.axis[i] = {m, 2.0 * kZeta * std::sqrt(k * m), k};
   }
   c.period_s = kPeriod;
@@ -102,27 +119,120 @@ control::ForceTorqueSensorParams sensor_params(std::uint64_t seed) {
   return p;
 }
 
-/// The UR5 on a table (or in free space) under the impedance law, one control period at a time.
+/// The delta's sensor: a tenth of the UR5's in range, noise and bias (a small sensor for a
+/// small robot), the same low-pass.
+control::ForceTorqueSensorParams small_sensor_params(std::uint64_t seed) {
+  control::ForceTorqueSensorParams p = sensor_params(seed);
+  p.force_noise_n *= 0.1;
+  p.torque_noise_nm *= 0.1;
+  p.force_bias_n *= 0.1;
+  p.torque_bias_nm *= 0.1;
+  p.force_range_n *= 0.1;
+  p.torque_range_nm *= 0.1;
+  return p;
+}
+
+/// One robot as the study runs it: the law's model and kinematics, the observer's model, the
+/// plant (the truth) with its tool kinematics, the start, the limits and the sensor.
+struct Rig {
+  std::string name;
+  std::unique_ptr<control::DynamicsModel> law_model, observer_model;
+  std::unique_ptr<control::Kinematics> law_kin;
+  std::unique_ptr<control::Plant> plant;
+  std::unique_ptr<control::Kinematics> plant_kin;
+  JointVector q0, limits;
+  Eigen::Isometry3d tool_in_sensor = Eigen::Isometry3d::Identity();
+  control::ForceTorqueSensorParams sensor;
+};
+
+/// The UR5 (ur5.urdf the plant, ur5.yaml the law's model: the same numbers), a probe on the
+/// flange pointing down; `friction`: joint friction the law does not know.
+Rig ur5_rig(const ImpedanceStudyOptions& opt, bool friction) {
+  Rig r;
+  r.name = "ur5";
+  const control::ChainModel law = control::load_chain_yaml(opt.robots_dir + "/ur5.yaml");
+  r.law_model = std::make_unique<control::ChainDynamics>(law);
+  r.observer_model = std::make_unique<control::ChainDynamics>(law);
+  r.law_kin = std::make_unique<control::SerialKinematics>(law, tool_kinematics());
+  const control::ChainModel truth = control::load_urdf(opt.robots_dir + "/ur5.urdf");
+  const Eigen::Index n = truth.dof();
+  r.limits.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) r.limits[i] = truth.spec(i).effort_limit;
+  control::JointFriction f;
+  if (friction) {
+    for (Eigen::Index i = 0; i < n; ++i) f.joint[i] = {kCoulomb, kCoulomb, 0.1, kViscous, 0.01};
+  }
+  r.plant = std::make_unique<control::ChainPlant>(truth, f);
+  r.plant_kin = std::make_unique<control::SerialKinematics>(truth, tool_kinematics());
+  r.q0 = JointVector::Map(kStartPose, 6);
+  r.tool_in_sensor = tool_in_flange();
+  r.sensor = sensor_params(opt.seed);
+  return r;
+}
+
+/// The delta-3 of delta3.yaml: the plant is model (b) by RK4, the law's model the same rigid
+/// model; `friction`: the file's joint friction (the report's B), which the rigid model leaves
+/// out, else none. The sensor sits at the platform.
+Rig delta3_rig(const ImpedanceStudyOptions& opt, bool friction) {
+  Rig r;
+  r.name = "delta3";
+  control::Delta3Robot robot = control::load_delta3_robot(opt.robots_dir + "/delta3.yaml");
+  r.law_model = std::make_unique<control::Delta3RigidModel>(robot.geometry, robot.inertia);
+  r.observer_model = std::make_unique<control::Delta3RigidModel>(robot.geometry, robot.inertia);
+  r.law_kin = std::make_unique<control::Delta3Kinematics>(robot.geometry);
+  r.plant_kin = std::make_unique<control::Delta3Kinematics>(robot.geometry);
+  if (!friction) robot.joint_friction = control::FrictionParams{};
+  r.plant = std::make_unique<control::Delta3Plant>(robot);
+  r.limits = JointVector::Constant(3, robot.effort_limit_nm);
+  control::TaskPose start;
+  start.position_m = kDeltaStart;
+  r.q0.resize(3);
+  if (r.law_kin->inverse(start, JointVector::Zero(3), r.q0) != control::KinematicsStatus::kOk) {
+    throw std::runtime_error("impedance study: the delta's start is out of reach");
+  }
+  r.sensor = small_sensor_params(opt.seed);
+  return r;
+}
+
+/// Λ_zz at q: the mass the tool's z meets while the other task axes are held.
+double task_inertia_z(control::DynamicsModel& model, control::Kinematics& kin, const JointVector& q) {
+  control::JointMatrix m;
+  control::TaskJacobian j;
+  model.mass_matrix(q, m);
+  kin.jacobian(q, j);
+  const control::TaskMatrix inverse = j * m.llt().solve(j.transpose());
+  return inverse.inverse()(2, 2);
+}
+
+double series_spring_force(double stiffness) { return stiffness * kTableStiffness * kDepth / (stiffness + kTableStiffness); }
+
+/// The target for a rig: the UR5's as stated; another robot's from its own task inertia by the
+/// share the UR5's M_d is of the UR5's (`mass_share`), and its force target by the UR5's ratio
+/// of f_d to the series-spring force.
+Target target_for(Rig& rig, double mass_share) {
+  Target t;
+  if (rig.name == "ur5") return t;
+  const double omega = std::sqrt(kStiffT / kMassT);
+  t.mass_t = mass_share * task_inertia_z(*rig.law_model, *rig.law_kin, rig.q0);
+  t.stiff_t = t.mass_t * omega * omega;
+  t.force_n = kForceTarget / series_spring_force(kStiffT) * series_spring_force(t.stiff_t);
+  return t;
+}
+
+/// A robot on a table (or in free space) under the impedance law, one control period at a time.
 class Bench {
  public:
-  Bench(const ImpedanceStudyOptions& opt, control::WrenchSource source, bool with_table, bool with_friction)
-      : law_model_(control::load_chain_yaml(opt.robots_dir + "/ur5.yaml")),
-        observer_model_(law_model_.model()),
-        law_kin_(law_model_.model(), tool_kinematics()),
-        observer_(observer_model_, observer_config(), kPeriod),
-        sensor_(sensor_params(opt.seed), kPeriod) {
-    const control::ChainModel truth = control::load_urdf(opt.robots_dir + "/ur5.urdf");
-    const Eigen::Index n = truth.dof();
-    JointVector limits(n);
-    for (Eigen::Index i = 0; i < n; ++i) limits[i] = truth.spec(i).effort_limit;
-    law_ = std::make_unique<control::CartesianImpedance>(law_kin_, law_model_, law_config(source, limits));
-    control::JointFriction friction;
-    if (with_friction) {
-      for (Eigen::Index i = 0; i < n; ++i) friction.joint[i] = {kCoulomb, kCoulomb, 0.1, kViscous, 0.01};
-    }
-    q0_ = JointVector::Map(kStartPose, 6);
+  Bench(Rig rig, const Target& target, control::WrenchSource source, bool with_table)
+      : rig_(std::move(rig)),
+        target_(target),
+        observer_(*rig_.observer_model, observer_config(), kPeriod),
+        sensor_(rig_.sensor, kPeriod) {
+    const Eigen::Index n = rig_.q0.size();
+    law_ = std::make_unique<control::CartesianImpedance>(*rig_.law_kin, *rig_.law_model,
+                                                         law_config(source, rig_.limits, target_, rig_.law_kin->task_dim()));
+    q0_ = rig_.q0;
     control::TaskPose start;
-    law_kin_.forward(q0_, start);
+    rig_.law_kin->forward(q0_, start);
     control::Environment env;
     if (with_table) {
       control::ContactPlaneParams table;
@@ -135,20 +245,19 @@ class Bench {
       env.add(table);
       table_z_ = table.point_m.z();
     }
-    plant_ = std::make_unique<control::ContactPlant>(std::make_unique<control::ChainPlant>(truth, friction),
-                                                     std::make_unique<control::SerialKinematics>(truth, tool_kinematics()),
-                                                     std::move(env), kPlantStep);
+    plant_ = std::make_unique<control::ContactPlant>(std::move(rig_.plant), std::move(rig_.plant_kin), std::move(env),
+                                                     kPlantStep);
     plant_->reset(q0_, JointVector::Zero(n));
     observer_.reset(q0_, JointVector::Zero(n));
     sensor_.reset(sensor_wrench());
     state_.position = q0_;
     state_.velocity = JointVector::Zero(n);
     law_->reset(state_);
-    reference_.resize(6);
+    reference_.resize(rig_.law_kin->task_dim());
     reference_.pose = start;
     tau_.setZero(n);
     applied_.setZero(n);
-    wrench_.setZero(6);
+    wrench_.setZero(rig_.law_kin->task_dim());
   }
 
   void cycle() {
@@ -160,14 +269,14 @@ class Bench {
     state_.velocity = observer_.velocity();
     const control::ForceTorqueReading& reading = sensor_.sample(sensor_wrench());
     control::TaskPose pose;
-    law_kin_.forward(measured, pose);
-    control::tool_wrench_from_sensor(reading.wrench, pose, tool_in_flange(), 6, wrench_);
+    rig_.law_kin->forward(measured, pose);
+    control::tool_wrench_from_sensor(reading.wrench, pose, rig_.tool_in_sensor, rig_.law_kin->task_dim(), wrench_);
     if (law_->update(reference_, wrench_, state_, kPeriod, tau_) == control::LawStatus::kNonFinite) {
-      throw std::runtime_error("impedance study: the law produced a non-finite torque");
+      throw std::runtime_error("impedance study: the law produced a non-finite torque on " + rig_.name);
     }
     // What the observer's prediction should see: the drives' torque plus the sensed contact.
     control::TaskJacobian j;
-    law_kin_.jacobian(measured, j);
+    rig_.law_kin->jacobian(measured, j);
     applied_ = tau_;
     if (law_->config().wrench_source == control::WrenchSource::kMeasured) applied_.noalias() += j.transpose() * wrench_;
     plant_->step(kPeriod, tau_);
@@ -181,18 +290,11 @@ class Bench {
   control::TaskReference& reference() { return reference_; }
   const control::JointState& state() const { return state_; }
   const TaskVector& sensed_wrench() const { return wrench_; }
+  const Target& target() const { return target_; }
   double table_z() const { return table_z_; }
   double tool_z() const { return plant_->tool_pose().position_m.z(); }
-  /// The arm's own task inertia along z at the start (law's model): Λ_zz, the mass z meets
-  /// while the other task axes are held.
-  double task_inertia_z() {
-    control::JointMatrix m;
-    control::TaskJacobian j;
-    law_model_.mass_matrix(q0_, m);
-    law_kin_.jacobian(q0_, j);
-    const control::TaskMatrix inverse = j * m.llt().solve(j.transpose());
-    return inverse.inverse()(2, 2);
-  }
+  /// The arm's own task inertia along z at the start (law's model).
+  double task_inertia_z_at_start() { return task_inertia_z(*rig_.law_model, *rig_.law_kin, q0_); }
 
  private:
   static control::VelocityObserverConfig observer_config() {
@@ -205,12 +307,11 @@ class Bench {
     Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();
     tool_pose.linear() = tool.rotation;
     tool_pose.translation() = tool.position_m;
-    return control::wrench_in_frame(plant_->contact().force_n, tool.position_m, tool_pose * tool_in_flange().inverse());
+    return control::wrench_in_frame(plant_->contact().force_n, tool.position_m, tool_pose * rig_.tool_in_sensor.inverse());
   }
 
-  control::ChainDynamics law_model_;
-  control::ChainDynamics observer_model_;
-  control::SerialKinematics law_kin_;
+  Rig rig_;
+  Target target_;
   control::VelocityObserver observer_;
   control::ForceTorqueSensor sensor_;
   std::unique_ptr<control::CartesianImpedance> law_;
@@ -241,8 +342,13 @@ void settle_and_tare(Bench& b) {
   run_for(b, 0.1, [] {});
 }
 
-control::SecondOrderFit free_step(const ImpedanceStudyOptions& opt, control::WrenchSource source, bool friction) {
-  Bench b(opt, source, false, friction);
+/// Builds a robot's rig afresh for each run: `friction` says whether its plant has the joint
+/// friction the law does not know.
+using RigMaker = Rig (*)(const ImpedanceStudyOptions&, bool);
+
+control::SecondOrderFit free_step(const ImpedanceStudyOptions& opt, RigMaker make, const Target& target,
+                                  control::WrenchSource source, bool friction) {
+  Bench b(make(opt, friction), target, source, false);
   settle_and_tare(b);
   const double z0 = b.tool_z();
   b.reference().pose.position_m.z() += kStep;
@@ -277,9 +383,9 @@ struct ContactRun {
 
 /// The table: x_ref ramped to kDepth behind it and held until 3 s, then the force loop to f_d
 /// until 7 s. Records into `trace` when given.
-ContactRun contact_run(const ImpedanceStudyOptions& opt, bool friction, ContactTrace* trace, double* lambda_zz) {
-  Bench b(opt, control::WrenchSource::kMeasured, true, friction);
-  if (lambda_zz != nullptr) *lambda_zz = b.task_inertia_z();
+ContactRun contact_run(const ImpedanceStudyOptions& opt, RigMaker make, const Target& target, bool friction,
+                       ContactTrace* trace) {
+  Bench b(make(opt, friction), target, control::WrenchSource::kMeasured, true);
   const auto record = [&] {
     if (trace == nullptr) return;
     trace->t_s.push_back(b.time_s());
@@ -307,7 +413,8 @@ ContactRun contact_run(const ImpedanceStudyOptions& opt, bool friction, ContactT
   out.contact_force_n = contact.value();
 
   const double f_switch = b.plant().contact().force_n.z();
-  const control::ForceTargetResult accepted = b.law().set_force_target(2, kForceTarget, b.state().position);
+  const double f_d = b.target().force_n;
+  const control::ForceTargetResult accepted = b.law().set_force_target(2, f_d, b.state().position);
   if (accepted.status != control::ImpedanceCheck::kOk) {
     throw std::runtime_error(std::string("impedance study: force target refused: ") + control::to_string(accepted.status));
   }
@@ -320,58 +427,77 @@ ContactRun contact_run(const ImpedanceStudyOptions& opt, bool friction, ContactT
     record();
   });
   out.tracking_force_n = tracking.value();
-  out.overshoot = (peak - kForceTarget) / (kForceTarget - f_switch);
+  out.overshoot = (peak - f_d) / (f_d - f_switch);
   return out;
 }
 
-}  // namespace
-
-ImpedanceStudyResult run_ur5_impedance_study(const ImpedanceStudyOptions& opt) {
-  ImpedanceStudyResult r;
-  const control::ImpedanceAxis z{kMassT, 2.0 * kZeta * std::sqrt(kStiffT * kMassT), kStiffT};
-  const double spring_force = kStiffT * kTableStiffness * kDepth / (kStiffT + kTableStiffness);
+/// One robot's rows, figures and set-up lines.
+RobotImpedanceStudy study_robot(const ImpedanceStudyOptions& opt, RigMaker make, double mass_share) {
+  RobotImpedanceStudy r;
+  Rig probe = make(opt, false);
+  r.robot = probe.name;
+  const Target target = target_for(probe, mass_share);
+  const control::ImpedanceAxis z = target.translation();
+  const double spring_force = series_spring_force(target.stiff_t);
+  r.arm_task_inertia_kg = task_inertia_z(*probe.law_model, *probe.law_kin, probe.q0);
 
   for (bool friction : {false, true}) {
     std::vector<ImpedanceRow>& rows = friction ? r.friction_rows : r.rows;
     // Free space: a 1 cm step of x_ref along z, with the sensor (inertia shaping).
-    const control::SecondOrderFit fit = free_step(opt, control::WrenchSource::kMeasured, friction);
-    if (!fit.converged) throw std::runtime_error("impedance study: the free-step fit did not converge");
-    rows.push_back({"ur5", "free_step", "natural_frequency_rad_s", z.natural_frequency_rad_s(), fit.natural_frequency_rad_s});
-    rows.push_back({"ur5", "free_step", "damping_ratio", z.damping_ratio(), fit.damping_ratio});
-    double lambda_zz = 0.0;
-    const ContactRun c = contact_run(opt, friction, friction || !opt.record ? nullptr : &r.trace, &lambda_zz);
-    rows.push_back({"ur5", "contact", "contact_force_n", spring_force, c.contact_force_n});
-    rows.push_back({"ur5", "contact", "force_tracking_n", kForceTarget, c.tracking_force_n});
-    if (!friction) {
-      r.force_overshoot = c.overshoot;
-      r.arm_frequency_rad_s = std::sqrt(kStiffT / lambda_zz);
-    }
+    const control::SecondOrderFit fit = free_step(opt, make, target, control::WrenchSource::kMeasured, friction);
+    if (!fit.converged) throw std::runtime_error("impedance study: the free-step fit did not converge on " + r.robot);
+    rows.push_back({r.robot, "free_step", "natural_frequency_rad_s", z.natural_frequency_rad_s(), fit.natural_frequency_rad_s});
+    rows.push_back({r.robot, "free_step", "damping_ratio", z.damping_ratio(), fit.damping_ratio});
+    const ContactRun c = contact_run(opt, make, target, friction, friction || !opt.record ? nullptr : &r.trace);
+    rows.push_back({r.robot, "contact", "contact_force_n", spring_force, c.contact_force_n});
+    rows.push_back({r.robot, "contact", "force_tracking_n", target.force_n, c.tracking_force_n});
+    if (!friction) r.force_overshoot = c.overshoot;
   }
+  r.arm_frequency_rad_s = std::sqrt(target.stiff_t / r.arm_task_inertia_kg);
   // The case that should lose: no sensor, so the apparent inertia is the arm's own.
-  r.unmeasured_frequency_rad_s = free_step(opt, control::WrenchSource::kUnmeasured, false).natural_frequency_rad_s;
-  r.contact_pole_times_period = std::sqrt((kStiffT + kTableStiffness) / kMassT) * kPeriod;
+  r.unmeasured_frequency_rad_s =
+      free_step(opt, make, target, control::WrenchSource::kUnmeasured, false).natural_frequency_rad_s;
+  r.contact_pole_times_period = std::sqrt((target.stiff_t + kTableStiffness) / target.mass_t) * kPeriod;
+  r.target = {"M = " + num(target.mass_t) + " kg, K = " + num(target.stiff_t) + " N/m, zeta = " + num(kZeta) +
+                  " (B = " + num(z.damping) + " N s/m) on x, y, z; rho*T = " +
+                  num(control::fastest_pole_bound_rad_s(z) * kPeriod) + "; f_d = " + num(target.force_n) + " N",
+              "its own task inertia along z at the start: Lambda_zz = " + num(r.arm_task_inertia_kg) + " kg"};
+  return r;
+}
 
-  r.setup = {
-      "plant: ur5.urdf (RK4, " + num(kPlantStep * 1e3) +
-          " ms steps); the law's model: ur5.yaml, the same numbers (the table's runs hand the law the exact model)",
-      "friction runs: the plant has joint friction the law does not model (viscous " + num(kViscous) +
-          " N m s/rad, Coulomb " + num(kCoulomb) + " N m per joint)",
-      "tool: a " + num(kProbe * 1e3) + " mm probe on the flange, pointing down; start pose q = [0, -1.2, 1.6, -1.97, -pi/2, 0] rad",
+}  // namespace
+
+ImpedanceStudyResult run_impedance_study(const ImpedanceStudyOptions& opt) {
+  ImpedanceStudyResult result;
+  result.robots.push_back(study_robot(opt, ur5_rig, 0.0));
+  // The delta's M_d takes the share of its own task inertia that the UR5's is of the UR5's.
+  const double mass_share = kMassT / result.robots.front().arm_task_inertia_kg;
+  result.robots.push_back(study_robot(opt, delta3_rig, mass_share));
+  result.setup = {
+      "ur5: plant ur5.urdf (RK4, " + num(kPlantStep * 1e3) +
+          " ms steps); the law's model: ur5.yaml, the same numbers (the table's runs hand the law the exact model); a " +
+          num(kProbe * 1e3) + " mm probe on the flange, pointing down; start q = [0, -1.2, 1.6, -1.97, -pi/2, 0] rad",
+      "delta3: plant delta3.yaml, model (b) by RK4; the law's model: the same rigid model; the platform starts at (0, 0, " +
+          num(kDeltaStart.z()) + ") m, the centre of the report's circle; the sensor at the platform",
+      "friction runs: joint friction the law does not model: ur5 viscous " + num(kViscous) + " N m s/rad, Coulomb " +
+          num(kCoulomb) + " N m per joint; delta3 the robot file's friction (the report's B)",
       "control: " + num(1.0 / kPeriod) + " Hz, 17-bit encoders, model-based velocity observer (" + num(kObserverBandwidth) +
           " rad/s)",
-      "F/T sensor at the flange: noise sigma 0.1 N / 0.005 N m, bias [1, -0.6, 2] N, 200 Hz low-pass, 500 N range, seed " +
-          num(static_cast<double>(opt.seed)) + "; tared in free space over 0.1-0.2 s (mean of " + num(kTareSamples) + " readings)",
-      "target: M = " + num(kMassT) + " kg, K = " + num(kStiffT) + " N/m, zeta = " + num(kZeta) + " (B = " + num(z.damping) +
-          " N s/m) on x, y, z; M = " + num(kMassR) + " kg m^2, K = " + num(kStiffR) + " N m/rad on rotations; rho*T = " +
-          num(control::fastest_pole_bound_rad_s(z) * kPeriod),
+      "F/T sensor: ur5 noise sigma 0.1 N / 0.005 N m, bias [1, -0.6, 2] N, 500 N range; delta3 a tenth of each; 200 Hz "
+      "low-pass, seed " + num(static_cast<double>(opt.seed)) + "; tared in free space over 0.1-0.2 s (mean of " +
+          num(kTareSamples) + " readings)",
+      "targets: zeta = " + num(kZeta) + "; ur5 M = " + num(kMassT) + " kg, K = " + num(kStiffT) +
+          " N/m on x, y, z, M = " + num(kMassR) + " kg m^2, K = " + num(kStiffR) +
+          " N m/rad on rotations; delta3 the same omega_n on x, y, z with M the UR5's share of its own Lambda_zz (" +
+          num(mass_share) + "), and f_d the UR5's ratio to the series-spring force",
       "free_step: x_ref +" + num(kStep * 1e3) + " mm along z in free space at t = 0.2 s; fit of a second-order step over 1.5 s",
       "contact: table " + num(kGap * 1e3) + " mm below the tool, k_env = " + num(kTableStiffness) + " N/m, " +
           num(kTableDamping) + " N s/m, mu = " + num(kTableFriction) + " (regularised at " + num(kTableFrictionSpeed) +
           " m/s); x_ref ramped to " + num(kDepth * 1e3) +
-          " mm behind it over 0.5 s, mean force over 2.5-3 s; then f_d = " + num(kForceTarget) +
-          " N (force loop " + num(kForceBandwidth) + " rad/s), mean over 6.5-7 s",
+          " mm behind it over 0.5 s, mean force over 2.5-3 s; then f_d (force loop " + num(kForceBandwidth) +
+          " rad/s), mean over 6.5-7 s",
   };
-  return r;
+  return result;
 }
 
 }  // namespace motion::sim

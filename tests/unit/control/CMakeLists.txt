@@ -59,6 +59,6 @@ target_compile_definitions(impedance_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_S
 
 # The impedance study's checks (the target second-order system, the series-spring force, the
 # force loop with and without unmodelled friction, the sensorless case that should lose),
-# computed from its runs: motion-sim exits non-zero when one fails.
+# computed from its runs on the UR5 and the delta-3: motion-sim exits non-zero when one fails.
 add_test(NAME motion_sim_impedance_claims COMMAND motion-sim impedance)
 set_tests_properties(motion_sim_impedance_claims PROPERTIES LABELS "study;sim" TIMEOUT 300)
