@@ -81,8 +81,8 @@ struct AxisConfig {
 struct BusConfig {
   std::string name;
   BackendKind backend = BackendKind::kSim;  ///< sim, canopen
-  PlantKind plant = PlantKind::kRigid2Link;  ///< sim plant: rigid_2link, flexible_2link, chain
-  std::string robot;                  ///< plant chain: URDF or YAML robot file (relative to the config)
+  PlantKind plant = PlantKind::kRigid2Link;  ///< sim plant: rigid_2link, flexible_2link, chain, delta3
+  std::string robot;                  ///< plant chain: URDF or YAML robot file; delta3: a `kind: delta3` file (relative to the config)
   double joint_stiffness_nm_rad = 10000.0;  ///< plant flexible_2link: K1 = K2
   std::string interface = "can0";     ///< backend canopen: the SocketCAN interface
   int bitrate_bps = 1000000;          ///< backend canopen: for the bus-load check
@@ -161,12 +161,29 @@ inline std::size_t gain_sets(const GroupConfig& group, LawKind law) {
   return 0;
 }
 
-/// A demonstration program the daemon runs on its own: move through waypoints and repeat.
+/// A circle in the workspace for the program's group to trace through its robot's inverse
+/// kinematics every cycle, one revolution rest to rest under the time law, from centre + r·e₁,
+/// e₁ = start_direction projected into the plane, turning right-handed about `normal`.
+struct CircleConfig {
+  bool enabled = false;               ///< program.circle given
+  std::vector<double> centre_m;       ///< [x, y, z] in the robot's base frame
+  double radius_m = 0.0;
+  std::vector<double> normal{0.0, 0.0, 1.0};
+  std::vector<double> start_direction{1.0, 0.0, 0.0};
+  CircleTimeLaw time_law = CircleTimeLaw::kQuintic;
+  double duration_s = 0.0;            ///< quintic: one revolution
+  double speed_m_s = 0.0;             ///< trapezoid: cruise speed on the arc
+  double acceleration_m_s2 = 0.0;     ///< trapezoid: on the arc
+};
+
+/// A demonstration program the daemon runs on its own: move through waypoints and repeat, or
+/// move to a circle's start and trace the circle (then dwell and trace it again).
 struct ProgramConfig {
   bool enabled = true;
   std::string group;                          ///< which group moves
   bool auto_enable = true;                    ///< enable the group at start
   std::vector<std::vector<double>> waypoints; ///< joint positions (rad), one list per point
+  CircleConfig circle;                        ///< instead of waypoints
   double move_time_s = 2.0;                   ///< at least; stretched to respect v/a/j limits
   double dwell_s = 0.5;
   bool repeat = true;

@@ -201,6 +201,12 @@ void check_program(const Config& c, const NameTable& axes, const NameTable& grou
     return;
   }
   const GroupConfig& group = c.groups[*g];
+  if (p.circle.enabled && !p.waypoints.empty()) {
+    d.error(d.where("program.waypoints"), "program.waypoints",
+            "a program traces its circle (program.circle, " + at_text(d.where("program.circle")) +
+                ") or passes waypoints, not both; drop one");
+    return;
+  }
   if (d.failed(index_path("groups", *g) + ".axes") || d.failed("program.waypoints")) return;
   for (std::size_t w = 0; w < p.waypoints.size(); ++w) {
     const std::string path = index_path("program.waypoints", w);

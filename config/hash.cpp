@@ -195,6 +195,20 @@ std::string canonical_text(const Config& c) {
     k.put(p + ".size", static_cast<std::int64_t>(pr.waypoints[i].size()));
     for (std::size_t j = 0; j < pr.waypoints[i].size(); ++j) k.put(at(p, j), pr.waypoints[i][j]);
   }
+  // Only a program with a circle states one, so the text of every other config is unchanged.
+  if (pr.circle.enabled) {
+    const CircleConfig& cc = pr.circle;
+    for (std::size_t j = 0; j < cc.centre_m.size(); ++j) k.put(at("program.circle.centre_m", j), cc.centre_m[j]);
+    k.put("program.circle.radius_m", cc.radius_m);
+    for (std::size_t j = 0; j < cc.normal.size(); ++j) k.put(at("program.circle.normal", j), cc.normal[j]);
+    for (std::size_t j = 0; j < cc.start_direction.size(); ++j) {
+      k.put(at("program.circle.start_direction", j), cc.start_direction[j]);
+    }
+    k.put_word("program.circle.time_law", cc.time_law);
+    k.put("program.circle.duration_s", cc.duration_s);
+    k.put("program.circle.speed_m_s", cc.speed_m_s);
+    k.put("program.circle.acceleration_m_s2", cc.acceleration_m_s2);
+  }
   k.put("program.move_time_s", pr.move_time_s);
   k.put("program.dwell_s", pr.dwell_s);
   k.put("program.repeat", pr.repeat);

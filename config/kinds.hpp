@@ -29,6 +29,7 @@ enum class PlantKind : std::uint8_t {
   kRigid2Link,     ///< the closed-form 2-link arm
   kFlexible2Link,  ///< the 2-link arm with elastic joints
   kChain,          ///< any serial chain from a URDF or YAML robot file
+  kDelta3,         ///< the delta-3 parallel robot from a `kind: delta3` robot file
 };
 
 enum class LawKind : std::uint8_t {
@@ -51,6 +52,12 @@ enum class AntiWindupKind : std::uint8_t {
   kBackCalculation,
 };
 
+/// The time law on a program circle's arc.
+enum class CircleTimeLaw : std::uint8_t {
+  kQuintic,    ///< rest to rest in `duration_s`
+  kTrapezoid,  ///< rest to rest, `speed_m_s` and `acceleration_m_s2` on the arc
+};
+
 /// One enumerator and the word the configuration writes for it.
 template <class E>
 struct Choice {
@@ -61,9 +68,10 @@ struct Choice {
 inline constexpr std::array<Choice<ClockKind>, 2> kClockChoices{{{ClockKind::kReal, "real"}, {ClockKind::kSim, "sim"}}};
 inline constexpr std::array<Choice<BackendKind>, 2> kBackendChoices{
     {{BackendKind::kSim, "sim"}, {BackendKind::kCanOpen, "canopen"}}};
-inline constexpr std::array<Choice<PlantKind>, 3> kPlantChoices{{{PlantKind::kRigid2Link, "rigid_2link"},
+inline constexpr std::array<Choice<PlantKind>, 4> kPlantChoices{{{PlantKind::kRigid2Link, "rigid_2link"},
                                                                  {PlantKind::kFlexible2Link, "flexible_2link"},
-                                                                 {PlantKind::kChain, "chain"}}};
+                                                                 {PlantKind::kChain, "chain"},
+                                                                 {PlantKind::kDelta3, "delta3"}}};
 inline constexpr std::array<Choice<LawKind>, 4> kLawChoices{{{LawKind::kPid, "pid"},
                                                              {LawKind::kCtc, "ctc"},
                                                              {LawKind::kRobustCtc, "robust_ctc"},
@@ -75,12 +83,16 @@ inline constexpr std::array<Choice<AntiWindupKind>, 3> kAntiWindupChoices{{{Anti
                                                                            {AntiWindupKind::kBackCalculation,
                                                                             "back_calculation"}}};
 
+inline constexpr std::array<Choice<CircleTimeLaw>, 2> kCircleTimeLawChoices{
+    {{CircleTimeLaw::kQuintic, "quintic"}, {CircleTimeLaw::kTrapezoid, "trapezoid"}}};
+
 constexpr std::span<const Choice<ClockKind>> choices_of(ClockKind) { return kClockChoices; }
 constexpr std::span<const Choice<BackendKind>> choices_of(BackendKind) { return kBackendChoices; }
 constexpr std::span<const Choice<PlantKind>> choices_of(PlantKind) { return kPlantChoices; }
 constexpr std::span<const Choice<LawKind>> choices_of(LawKind) { return kLawChoices; }
 constexpr std::span<const Choice<DriveMode>> choices_of(DriveMode) { return kDriveModeChoices; }
 constexpr std::span<const Choice<AntiWindupKind>> choices_of(AntiWindupKind) { return kAntiWindupChoices; }
+constexpr std::span<const Choice<CircleTimeLaw>> choices_of(CircleTimeLaw) { return kCircleTimeLawChoices; }
 
 /// The configuration's word for `value` ("csp", "robust_ctc"), for logs and messages.
 template <class E>
@@ -108,11 +120,15 @@ std::vector<std::string> words_of() {
   return out;
 }
 
+/// Whether the plant's machine is described by the bus's `robot:` file.
+constexpr bool plant_has_robot(PlantKind plant) { return plant == PlantKind::kChain || plant == PlantKind::kDelta3; }
+
 /// Joints of a simulated plant, so a bus on it lists as many axes; 0: the robot file decides.
 constexpr std::size_t plant_joints(PlantKind plant) {
   switch (plant) {
     case PlantKind::kRigid2Link:
     case PlantKind::kFlexible2Link: return 2;
+    case PlantKind::kDelta3: return 3;
     case PlantKind::kChain: return 0;
   }
   return 0;

@@ -14,7 +14,10 @@ namespace motion::config {
 //   groups[].pid, pid.gains, gains[].kp
 //                             when law is pid: no gain is safe for every inertia
 //   program.group, program.waypoints
-//                             when the program is enabled
+//                             when the program is enabled (waypoints: unless it has a circle)
+//   program.circle.centre_m, radius_m, and duration_s (quintic) or speed_m_s and
+//   acceleration_m_s2 (trapezoid)
+//                             the path itself: nothing about it can be guessed
 //
 // A missing `program` section means no program (enabled = false); a missing rt, log or clock
 // keeps the defaults. Empty axes, buses, groups or waypoints are errors.
@@ -148,7 +151,7 @@ void read_bus(MapReader& m, BusConfig& b) {
   read_choice(m, "plant", Need::kOptional, b.plant);
   m.optional("substeps", b.substeps, in_range(1, kMaxSubsteps));
   m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
-  m.read("robot", b.plant == PlantKind::kChain ? Need::kRequired : Need::kOptional, b.robot, non_empty());
+  m.read("robot", plant_has_robot(b.plant) ? Need::kRequired : Need::kOptional, b.robot, non_empty());
   m.optional("joint_stiffness_nm_rad", b.joint_stiffness_nm_rad, positive());
   m.optional("interface", b.interface, non_empty());
   m.optional("bitrate_bps", b.bitrate_bps, in_range(10000, 1000000));
@@ -223,12 +226,34 @@ void read_group(MapReader& m, GroupConfig& g) {
   m.map("adaptive_ctc", need(LawKind::kAdaptiveCtc), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
 }
 
+Check<std::vector<double>> three_numbers() {
+  return [](const std::vector<double>& v) -> std::optional<std::string> {
+    if (v.size() == 3) return std::nullopt;
+    return "must be [x, y, z], got " + std::to_string(v.size()) + (v.size() == 1 ? " number" : " numbers");
+  };
+}
+
+void read_circle(MapReader& m, CircleConfig& c) {
+  c.enabled = true;
+  m.required("centre_m", c.centre_m, three_numbers());
+  m.required("radius_m", c.radius_m, positive());
+  m.optional("normal", c.normal, three_numbers());
+  m.optional("start_direction", c.start_direction, three_numbers());
+  read_choice(m, "time_law", Need::kOptional, c.time_law);
+  const auto need = [&c](CircleTimeLaw law) { return c.time_law == law ? Need::kRequired : Need::kOptional; };
+  m.read("duration_s", need(CircleTimeLaw::kQuintic), c.duration_s, positive());
+  m.read("speed_m_s", need(CircleTimeLaw::kTrapezoid), c.speed_m_s, positive());
+  m.read("acceleration_m_s2", need(CircleTimeLaw::kTrapezoid), c.acceleration_m_s2, positive());
+}
+
 void read_program(MapReader& m, ProgramConfig& p) {
   m.optional("enabled", p.enabled);
   const Need need = p.enabled ? Need::kRequired : Need::kOptional;
   m.optional("auto_enable", p.auto_enable);
   m.read("group", need, p.group, non_empty());
-  m.read("waypoints", need, p.waypoints, min_items<std::vector<double>>(1));
+  // A program traces a circle or passes waypoints: one of the two.
+  m.map("circle", Need::kOptional, [&p](MapReader& c) { read_circle(c, p.circle); });
+  m.read("waypoints", p.circle.enabled ? Need::kOptional : need, p.waypoints, min_items<std::vector<double>>(1));
   m.optional("move_time_s", p.move_time_s, positive());
   m.optional("dwell_s", p.dwell_s, non_negative());
   m.optional("repeat", p.repeat);

@@ -43,10 +43,11 @@ class Reader : public YamlReader {
   }
 
   Delta3Robot robot() const {
-    only_keys(root_, kKeys, "delta3 robot");
+    // What the file is comes first: a file of another kind fails at its kind, not at a key.
     const YAML::Node kind = root_["kind"];
-    if (!kind) fail(root_, "missing key 'kind' (expected 'kind: delta3')");
+    if (!kind) fail(root_, "missing key 'kind' (expected 'kind: delta3'; a serial chain's file has none)");
     if (!kind.IsScalar() || kind.as<std::string>() != "delta3") fail(kind, "kind: expected 'delta3'");
+    only_keys(root_, kKeys, "delta3 robot");
     Delta3Robot r;
     if (const YAML::Node name = root_["name"]) {
       if (!name.IsScalar()) fail(name, "name: expected a string");

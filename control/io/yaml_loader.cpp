@@ -81,6 +81,10 @@ class Reader : public YamlReader {
   }
 
   ChainModel model(const YAML::Node& root) const {
+    if (const YAML::Node kind = root.IsMap() ? root["kind"] : YAML::Node()) {
+      fail(kind, "kind: '" + (kind.IsScalar() ? kind.as<std::string>() : std::string("?")) +
+                     "' is not a serial chain (a chain's file has no kind; 'kind: delta3' is the delta-3's)");
+    }
     only_keys(root, {"name", "gravity", "joints"}, "model");
     const std::string name = root["name"] ? text(root["name"], "name") : std::string("chain");
     const Vec3 gravity = root["gravity"] ? vec3(root["gravity"], "gravity") : Vec3(0.0, 0.0, -9.81);

@@ -14,6 +14,9 @@ class Delta3Plant final : public Plant {
  public:
   /// Throws std::invalid_argument for an impossible robot.
   explicit Delta3Plant(const Delta3Robot& robot);
+  /// With each joint's own friction instead of the robot file's (motiond's simulated bus takes
+  /// the axes' friction for every plant). Throws std::invalid_argument as above.
+  Delta3Plant(const Delta3Robot& robot, const JointFriction& friction);
   Delta3Plant(const Delta3Plant&) = delete;
   Delta3Plant& operator=(const Delta3Plant&) = delete;
 

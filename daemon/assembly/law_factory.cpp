@@ -23,7 +23,7 @@ control::DynamicsModel& required_model(const config::GroupConfig& g, config::Law
   if (!b.model) {
     throw std::runtime_error("group '" + g.name + "': law '" + std::string(config::word_of(law)) +
                              "' needs a model: its axes must be exactly one simulated bus's axes, in order, or on a "
-                             "CANopen bus the axes of a bus with a robot (plant: chain), or each give inertia_kgm2");
+                             "CANopen bus the axes of a bus with a robot (plant: chain or delta3), or each give inertia_kgm2");
   }
   return *b.model;
 }
