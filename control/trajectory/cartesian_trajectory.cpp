@@ -127,6 +127,16 @@ PathCheck CartesianTrajectory::check(const JointVector& seed, double max_step_m)
   return out;
 }
 
+KinematicsStatus CartesianTrajectory::accept_walked(const JointVector& seed) noexcept {
+  accepted_ = false;
+  if (seed.size() != n_ || !seed.allFinite()) return KinematicsStatus::kNonFinite;
+  last_q_ = seed;
+  pose_.position_m = curve_.at(0.0).position_m;
+  const KinematicsStatus s = kin_.inverse(pose_, seed, last_q_);
+  accepted_ = s == KinematicsStatus::kOk;
+  return s;
+}
+
 void CartesianTrajectory::desired(double t_s, Vec3& p, Vec3& v, Vec3& a) const noexcept {
   const ArcSample s = law_.sample(t_s);
   const CurvePoint c = curve_.at(s.s_m);

@@ -49,6 +49,11 @@ class CartesianTrajectory {
   /// time (thousands of IK calls), but allocation-free; call it before the move is accepted.
   PathCheck check(const JointVector& seed, double max_step_m = 5e-4) noexcept;
   bool accepted() const noexcept { return accepted_; }
+  /// Accepts the path without walking it: for a path that check() has accepted on another
+  /// instance from this same `seed` (motiond's command check walks an operator's line before
+  /// the command is queued; the cycle then takes the same line from the same joint position).
+  /// Solves the start's IK only, as check() does last. RT-safe.
+  KinematicsStatus accept_walked(const JointVector& seed) noexcept;
 
   /// The joint reference at t (s from the start). On a failure (or before an accepted check)
   /// it holds the last good position at rest and returns why. RT-safe.

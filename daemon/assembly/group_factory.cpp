@@ -6,15 +6,17 @@
 #include "control/models/independent_axes.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/buses/canopen_bus_factory.hpp"
+#include "daemon/assembly/kinematics_factory.hpp"
 #include "daemon/assembly/law_factory.hpp"
 #include "daemon/assembly/plant_factory.hpp"
+#include "daemon/cycle/cartesian_path.hpp"
 
 namespace motion::daemon {
 
 std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
   for (const auto& b : c.buses) {
     if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) == b.axes.end()) continue;
-    if (b.backend == config::BackendKind::kSim || b.plant == config::PlantKind::kChain) {
+    if (b.backend == config::BackendKind::kSim || config::plant_has_robot(b.plant)) {
       return b.axes == g.axes ? make_model(c, b) : nullptr;
     }
     std::vector<double> inertia;
@@ -27,6 +29,61 @@ std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, con
   }
   return nullptr;
 }
+
+namespace {
+
+CircleParams circle_params(const config::CircleConfig& cc) {
+  CircleParams p;
+  p.enabled = cc.enabled;
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.centre_m[k] = cc.centre_m.at(k);
+    p.normal[k] = cc.normal.at(k);
+    p.start_direction[k] = cc.start_direction.at(k);
+  }
+  p.radius_m = cc.radius_m;
+  p.trapezoid = cc.time_law == config::CircleTimeLaw::kTrapezoid;
+  p.duration_s = cc.duration_s;
+  p.speed_m_s = cc.speed_m_s;
+  p.acceleration_m_s2 = cc.acceleration_m_s2;
+  return p;
+}
+
+control::JointVector circle_start_joints(const config::Config& c, const config::GroupConfig& g,
+                                         control::Kinematics& kinematics, const CircleParams& circle) {
+  control::CartesianCurve curve = control::CartesianCurve::line(control::Vec3::Zero(), control::Vec3::Zero());
+  control::ArcTimeLaw law;
+  try {
+    make_circle(circle, curve, law);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("program circle: " + std::string(e.what()));
+  }
+  control::JointVector seed(static_cast<Eigen::Index>(g.axes.size())), q = seed;
+  for (std::size_t i = 0; i < g.axes.size(); ++i) seed[static_cast<Eigen::Index>(i)] = find_axis(c, g.axes[i]).initial_position_rad;
+  control::TaskPose start;
+  start.position_m = curve.at(0.0).position_m;
+  const control::KinematicsStatus s = kinematics.inverse(start, seed, q);
+  if (s != control::KinematicsStatus::kOk) {
+    throw std::runtime_error("program circle: its start is refused: " + std::string(control::to_string(s)));
+  }
+  return q;
+}
+
+void program_circle(const config::Config& c, const config::GroupConfig& g, GroupParams& gp) {
+  const std::unique_ptr<control::Kinematics> kinematics = group_kinematics(c, g);
+  if (!kinematics) throw std::runtime_error("program circle: " + no_kinematics_reason(c, g));
+  ProgramParams& p = gp.program;
+  p.enabled = true;
+  p.auto_enable = c.program.auto_enable;
+  p.repeat = c.program.repeat;
+  p.move_time_s = c.program.move_time_s;
+  p.dwell_s = c.program.dwell_s;
+  p.circle = circle_params(c.program.circle);
+  const control::JointVector q = circle_start_joints(c, g, *kinematics, p.circle);
+  p.waypoint_count = 1;  // the circle's start, reached by a joint move
+  for (Eigen::Index i = 0; i < q.size(); ++i) p.waypoints[0][static_cast<std::size_t>(i)] = q[i];
+}
+
+}  // namespace
 
 GroupParams group_params(const config::Config& c, std::size_t index) {
   const config::GroupConfig& g = c.groups.at(index);
@@ -59,7 +116,9 @@ GroupParams group_params(const config::Config& c, std::size_t index) {
       gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));
     }
   }
-  if (c.program.enabled && c.program.group == g.name) {
+  if (c.program.enabled && c.program.group == g.name && c.program.circle.enabled) {
+    program_circle(c, g, gp);
+  } else if (c.program.enabled && c.program.group == g.name) {
     ProgramParams& p = gp.program;
     if (c.program.waypoints.size() > p.waypoints.size()) {
       // The loader refuses this at the line of the first waypoint too many; never cut silently.
@@ -86,6 +145,7 @@ std::unique_ptr<AxisGroup> make_group(const config::Config& c, std::size_t index
   const std::vector<config::LawKind> laws = prepared_laws(c, g);
   auto group = std::make_unique<AxisGroup>(group_params(c, index), make_law(c, g, laws.front(), group_model(c, g)));
   for (std::size_t k = 1; k < laws.size(); ++k) group->add_law(make_law(c, g, laws[k], group_model(c, g)));
+  group->set_kinematics(group_kinematics(c, g));
   return group;
 }
 

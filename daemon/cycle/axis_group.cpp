@@ -36,6 +36,22 @@ void AxisGroup::add_law(LawBundle law) {
   laws_.push_back(std::move(law));
 }
 
+void AxisGroup::set_kinematics(std::unique_ptr<control::Kinematics> kinematics) {
+  if (!kinematics) return;
+  if (kinematics->dof() != params_.dof) {
+    throw std::invalid_argument("group '" + params_.name + "': kinematics and group differ in size");
+  }
+  kinematics_ = std::move(kinematics);
+  cartesian_ = std::make_unique<CartesianPath>(*kinematics_);
+  const ProgramParams& p = params_.program;
+  if (p.enabled && p.circle.enabled) {
+    control::JointVector seed(params_.dof);
+    for (Eigen::Index i = 0; i < params_.dof; ++i) seed[i] = p.waypoints[0][static_cast<std::size_t>(i)];
+    cartesian_->prepare_circle(p.circle, seed);
+  }
+  reference_.set_cartesian(cartesian_.get());
+}
+
 void AxisGroup::bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command) {
   if (i >= static_cast<std::size_t>(params_.dof)) throw std::out_of_range("group axis index");
   feedback_[i] = feedback;
@@ -121,6 +137,7 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& event
     case GroupCommand::Type::kJog:
     case GroupCommand::Type::kMove:
     case GroupCommand::Type::kTrajectory:
+    case GroupCommand::Type::kCartesianMove:
       motion_command(c, events);
       break;
     case GroupCommand::Type::kSetGains:
@@ -155,6 +172,16 @@ void AxisGroup::motion_command(const GroupCommand& c, rt::EventSink& events) noe
     case GroupCommand::Type::kJog: result = reference_.jog(c, now_); break;
     case GroupCommand::Type::kMove: result = reference_.move(c, now_, status); break;
     case GroupCommand::Type::kTrajectory: result = reference_.trajectory(c, now_, status); break;
+    case GroupCommand::Type::kCartesianMove: {
+      control::KinematicsStatus k = control::KinematicsStatus::kOk;
+      result = reference_.cartesian_move(c, now_, k);
+      // −100 − status: the kinematics refused the line (a plan failure is −status).
+      if (result == CommandResult::kPlanFailed) {
+        reject(c, -100.0 - static_cast<double>(k), events);
+        return;
+      }
+      break;
+    }
     default: return;
   }
   // A rejection says why: the group's state when the source is busy, −status when planning failed.
@@ -310,6 +337,8 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSi
   now_ = timing.t_k;
   read_feedback();
   const CycleFacts facts{bus_fault, timing.overrun_limit_reached, timing.consecutive_overruns, timing.overrun_limit};
+  // The tool point of the measured joints (closed form for the delta-3, the chain's FK else).
+  tcp_valid_ = kinematics_ != nullptr && kinematics_->forward(state_estimate_.position, tcp_) == control::KinematicsStatus::kOk;
   safety_.check(situation(), facts, feedback_, reference_.reference(), state_estimate_.velocity, report_);
   act_on(report_, events);
   sequence(timing, events);
@@ -337,6 +366,8 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
   s.axis_count = static_cast<std::uint8_t>(params_.dof);
   s.law = static_cast<std::uint8_t>(active_law_);
   s.source = reference_.source();
+  s.tcp_valid = tcp_valid_;
+  for (int k = 0; k < 3; ++k) s.tcp_m[static_cast<std::size_t>(k)] = tcp_valid_ ? tcp_.position_m[k] : CycleSample::kNoTcp;
   for (Eigen::Index i = 0; i < params_.dof; ++i) {
     const auto a = static_cast<std::size_t>(i);
     s.position_rad[a] = state_estimate_.position[i];

@@ -2,9 +2,12 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "control/estimation/filtered_difference.hpp"
+#include "control/kinematics/kinematics.hpp"
+#include "daemon/cycle/cartesian_path.hpp"
 #include "control/laws/controller.hpp"
 #include "daemon/cycle/cycle_sample.hpp"
 #include "daemon/cycle/drive_command_writer.hpp"
@@ -42,6 +45,12 @@ class AxisGroup {
   void add_law(LawBundle law);
   std::size_t law_count() const noexcept { return laws_.size(); }
   std::size_t active_law() const noexcept { return active_law_; }
+
+  /// The robot's kinematics: the tool point in every sample, Cartesian moves, and the program's
+  /// circle, which is walked here (throws std::runtime_error with the reason when refused; the
+  /// config check refuses it at load already). Set-up only, once.
+  void set_kinematics(std::unique_ptr<control::Kinematics> kinematics);
+  bool has_kinematics() const noexcept { return kinematics_ != nullptr; }
 
   /// Wires group axis `i` to its slots in a bus's process image. Set-up only.
   void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
@@ -105,6 +114,11 @@ class AxisGroup {
   /// The drives quick-stop on their own while the reference ramps (FaultReaction::kDriveStop).
   bool drive_side_stop_ = false;
   double torque_scale_ = 1.0;
+
+  std::unique_ptr<control::Kinematics> kinematics_;
+  std::unique_ptr<CartesianPath> cartesian_;
+  control::TaskPose tcp_;
+  bool tcp_valid_ = false;
 
   control::JointVector tau_;
   control::JointVector torque_limit_;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "daemon/cycle/motion_source.hpp"
 #include "drivers/process_image.hpp"
@@ -41,6 +42,12 @@ struct CycleSample {
   std::array<double, rt::kMaxAxes> following_error_rad{};
   std::array<std::uint16_t, rt::kMaxAxes> statusword{};
   std::array<drivers::OperatingMode, rt::kMaxAxes> mode{};
+  /// The tool centre point, forward kinematics of the measured joints (m, base frame); valid
+  /// only for a group whose robot has kinematics, and NaN when not valid.
+  bool tcp_valid = false;
+  std::array<double, 3> tcp_m{kNoTcp, kNoTcp, kNoTcp};
+
+  static constexpr double kNoTcp = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace motion::daemon

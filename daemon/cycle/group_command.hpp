@@ -25,6 +25,10 @@ struct GroupCommand {
     kSetGains,  ///< PID gains of the masked axes, swapped at this cycle boundary
     kTrajectory,  ///< through `waypoint_rad` at `waypoint_time_s` (from receipt) on the masked axes
     kSetLaw,      ///< the group's prepared law `law_index`; only while disabled
+    /// A straight line of the tool point to `cartesian_target_m` in `duration_s` (quintic on the
+    /// arc), through the robot's IK every cycle, from rest at `checked_from_rad`: the joint
+    /// position the command check walked the line from (the cycle refuses it from anywhere else).
+    kCartesianMove,
   };
   /// Waypoints of one trajectory command: the path also passes the start.
   static constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -46,6 +50,8 @@ struct GroupCommand {
   std::array<double, kMaxWaypoints> waypoint_time_s{};  ///< strictly increasing, > 0
   std::array<std::array<double, rt::kMaxAxes>, kMaxWaypoints> waypoint_rad{};
   std::uint8_t law_index = 0;  ///< set-law: index into the group's prepared laws
+  std::array<double, 3> cartesian_target_m{};           ///< cartesian move: the tool point's goal
+  std::array<double, rt::kMaxAxes> checked_from_rad{};  ///< cartesian move: where it was checked from
 };
 
 static_assert(static_cast<std::size_t>(control::kMaxWaypoints) == GroupCommand::kMaxWaypoints + 1,

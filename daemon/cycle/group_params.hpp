@@ -26,7 +26,24 @@ struct AxisLimits {
   double velocity_fault_rad_s = 1e9;             ///< |v| above this → axis fault
 };
 
+/// A program circle as the cycle takes it (config's program.circle, validated): one revolution
+/// rest to rest from centre + r·e₁ (e₁ the start direction in the plane), right-handed about
+/// the normal, under a quintic in `duration_s` or a trapezoid of `speed_m_s`, `acceleration_m_s2`.
+struct CircleParams {
+  bool enabled = false;
+  std::array<double, 3> centre_m{};
+  double radius_m = 0.0;
+  std::array<double, 3> normal{0.0, 0.0, 1.0};
+  std::array<double, 3> start_direction{1.0, 0.0, 0.0};
+  bool trapezoid = false;
+  double duration_s = 0.0;
+  double speed_m_s = 0.0;
+  double acceleration_m_s2 = 0.0;
+};
+
 /// The demonstration program: move through waypoints with a dwell at each, optionally forever.
+/// With a circle its one waypoint is the circle's start (the joints there), and after reaching
+/// it the group traces the circle, dwells, and traces it again while `repeat`.
 struct ProgramParams {
   bool enabled = false;
   bool auto_enable = false;
@@ -35,6 +52,7 @@ struct ProgramParams {
   std::array<std::array<double, rt::kMaxAxes>, rt::kMaxProgramWaypoints> waypoints{};
   double move_time_s = 1.0;
   double dwell_s = 0.0;
+  CircleParams circle;
 };
 
 /// The same mode for every axis.

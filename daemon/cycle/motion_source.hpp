@@ -12,6 +12,7 @@ enum class MotionSource : std::uint8_t {
   kTrajectory = 3,  ///< an operator's timed waypoints
   kJog = 4,         ///< an operator's jog, with its deadman
   kStopRamp = 5,    ///< ramping to standstill with each axis's deceleration limit
+  kCartesian = 6,   ///< a Cartesian path (the program's circle, an operator's line) through the IK
 };
 
 /// Stable snake_case name, for logs.

@@ -19,6 +19,7 @@ const char* motion_source_name(MotionSource source) noexcept {
     case MotionSource::kTrajectory: return "trajectory";
     case MotionSource::kJog: return "jog";
     case MotionSource::kStopRamp: return "stop_ramp";
+    case MotionSource::kCartesian: return "cartesian";
   }
   return "unknown";
 }
@@ -37,12 +38,14 @@ ReferenceGenerator::ReferenceGenerator(const GroupParams& params)
   }
   queued_.limits = axis_limits_;
   reference_.resize(n);
+  cartesian_reference_.resize(n);
 }
 
 bool ReferenceGenerator::in_motion() const noexcept {
   switch (source_) {
     case MotionSource::kMove:
     case MotionSource::kTrajectory:
+    case MotionSource::kCartesian:
     case MotionSource::kStopRamp: return true;
     case MotionSource::kProgram: return program_phase_ == ProgramPhase::kSegment;
     case MotionSource::kHold:
@@ -69,6 +72,8 @@ void ReferenceGenerator::stop() noexcept {
   queued_.present = false;
   program_phase_ = ProgramPhase::kDwell;
   dwell_end_ = 0;  // after the next enable the program goes on at once, to its next waypoint
+  // A circle starts at its start: after a stop the program moves back there first.
+  if (params_.program.circle.enabled) next_waypoint_ = 0;
 }
 
 void ReferenceGenerator::hold_still() noexcept {
@@ -155,6 +160,56 @@ CommandResult ReferenceGenerator::jog(const GroupCommand& c, rt::Nanos t_k) noex
   return CommandResult::kAccepted;
 }
 
+CommandResult ReferenceGenerator::cartesian_move(const GroupCommand& c, rt::Nanos t_k,
+                                                 control::KinematicsStatus& status) noexcept {
+  if (cartesian_ == nullptr || source_ == MotionSource::kJog || in_motion()) return CommandResult::kBusy;
+  // The line was walked from `checked_from_rad`; from anywhere else it is another line.
+  constexpr double kSameStart_rad = 1e-9;
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    if (!(std::abs(reference_.position[i] - c.checked_from_rad[static_cast<std::size_t>(i)]) <= kSameStart_rad)) {
+      return CommandResult::kBusy;
+    }
+  }
+  const control::Vec3 target(c.cartesian_target_m[0], c.cartesian_target_m[1], c.cartesian_target_m[2]);
+  status = cartesian_->start_line(reference_.position, target, c.duration_s);
+  if (status != control::KinematicsStatus::kOk) return CommandResult::kPlanFailed;
+  program_enabled_ = false;  // an operator's motion ends the demonstration program
+  segment_start_ = t_k;
+  source_ = MotionSource::kCartesian;
+  return CommandResult::kAccepted;
+}
+
+void ReferenceGenerator::dwell(rt::Nanos t_k) noexcept {
+  source_ = MotionSource::kProgram;
+  program_phase_ = ProgramPhase::kDwell;
+  dwell_end_ = t_k + rt::from_seconds(params_.program.dwell_s);
+}
+
+void ReferenceGenerator::step_cartesian(rt::Nanos t_k, rt::EventSink& events) noexcept {
+  const double t = rt::to_seconds(t_k - segment_start_);
+  const double end = cartesian_->duration_s();
+  const control::KinematicsStatus s = cartesian_->sample(std::fmin(t, end), cartesian_reference_);
+  if (s != control::KinematicsStatus::kOk) {
+    // The path was walked before it ran, so this is not expected; the reference keeps its last
+    // good state and ramps to rest with the axes' deceleration. −100 − status says why.
+    events.post(Severity::kWarning, EventCode::kCommandRejected, -1, 0.0, -100.0 - static_cast<double>(s));
+    source_ = MotionSource::kStopRamp;
+    return;
+  }
+  reference_.position = cartesian_reference_.position;
+  reference_.velocity = cartesian_reference_.velocity;
+  reference_.acceleration = cartesian_reference_.acceleration;
+  if (t < end) return;
+  rest();  // the time law ends at rest
+  events.post(Severity::kInfo, EventCode::kMotionDone, -1, static_cast<double>(next_waypoint_));
+  source_ = MotionSource::kHold;
+  if (queued_.present) {
+    start_queued(t_k, events);
+  } else if (program_enabled_ && params_.program.circle.enabled) {
+    dwell(t_k);
+  }
+}
+
 void ReferenceGenerator::finish_motion(rt::Nanos t_k, rt::EventSink& events) noexcept {
   motion_.sample(motion_.duration(), reference_);  // exactly on the goal, at rest
   events.post(Severity::kInfo, EventCode::kMotionDone, -1, static_cast<double>(next_waypoint_));
@@ -162,9 +217,7 @@ void ReferenceGenerator::finish_motion(rt::Nanos t_k, rt::EventSink& events) noe
   if (queued_.present) {
     start_queued(t_k, events);
   } else if (program_enabled_) {
-    source_ = MotionSource::kProgram;
-    program_phase_ = ProgramPhase::kDwell;
-    dwell_end_ = t_k + rt::from_seconds(params_.program.dwell_s);
+    dwell(t_k);
   }
 }
 
@@ -185,6 +238,15 @@ void ReferenceGenerator::step_program(rt::Nanos t_k) noexcept {
   if (!program_enabled_ || p.waypoint_count == 0) return;
   if (source_ == MotionSource::kProgram && t_k < dwell_end_) return;
   source_ = MotionSource::kHold;
+  if (next_waypoint_ >= p.waypoint_count && p.circle.enabled) {
+    // At the circle's start (its one waypoint): trace it, once or again and again.
+    if (cartesian_ == nullptr || !cartesian_->has_circle() || (circle_runs_ > 0 && !p.repeat)) return;
+    cartesian_->start_circle();
+    ++circle_runs_;
+    segment_start_ = t_k;
+    source_ = MotionSource::kCartesian;
+    return;
+  }
   if (next_waypoint_ >= p.waypoint_count) {
     if (!p.repeat) return;
     next_waypoint_ = 0;
@@ -255,6 +317,9 @@ StepResult ReferenceGenerator::step(const rt::CycleTiming& timing, rt::EventSink
     case MotionSource::kJog:
       step_jog(timing, events);
       return result;
+    case MotionSource::kCartesian:
+      step_cartesian(t_k, events);
+      return result;
     default:
       break;
   }
@@ -262,6 +327,10 @@ StepResult ReferenceGenerator::step(const rt::CycleTiming& timing, rt::EventSink
     if (rt::to_seconds(t_k - segment_start_) >= motion_.duration()) finish_motion(t_k, events);
   } else {
     step_program(t_k);
+    if (source_ == MotionSource::kCartesian) {  // the program's circle starts this cycle
+      step_cartesian(t_k, events);
+      return result;
+    }
   }
   if (in_motion()) {
     motion_.sample(rt::to_seconds(t_k - segment_start_), reference_);

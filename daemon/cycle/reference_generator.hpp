@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "control/trajectory/planned_motion.hpp"
+#include "daemon/cycle/cartesian_path.hpp"
 #include "control/types.hpp"
 #include "daemon/cycle/group_command.hpp"
 #include "daemon/cycle/group_params.hpp"
@@ -55,6 +56,13 @@ class ReferenceGenerator {
   CommandResult move(const GroupCommand& command, rt::Nanos t_k, control::PlanStatus& status) noexcept;
   CommandResult trajectory(const GroupCommand& command, rt::Nanos t_k, control::PlanStatus& status) noexcept;
   CommandResult jog(const GroupCommand& command, rt::Nanos t_k) noexcept;
+  /// A Cartesian line (GroupCommand::kCartesianMove): only from rest at the joint position the
+  /// command check walked it from, never queued. kBusy otherwise or without kinematics;
+  /// kPlanFailed with `status` when the line cannot start. RT-safe.
+  CommandResult cartesian_move(const GroupCommand& command, rt::Nanos t_k, control::KinematicsStatus& status) noexcept;
+
+  /// The group's Cartesian source (its robot's kinematics), null without. Set-up only.
+  void set_cartesian(CartesianPath* path) noexcept { cartesian_ = path; }
 
   /// Advances the reference to t_k. RT-safe.
   StepResult step(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
@@ -69,6 +77,8 @@ class ReferenceGenerator {
   void start_queued(rt::Nanos t_k, rt::EventSink& events) noexcept;
   void step_program(rt::Nanos t_k) noexcept;
   void step_jog(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
+  void step_cartesian(rt::Nanos t_k, rt::EventSink& events) noexcept;
+  void dwell(rt::Nanos t_k) noexcept;
   bool ramp_to_standstill(double dt_s) noexcept;
   void rest() noexcept;
 
@@ -92,6 +102,10 @@ class ReferenceGenerator {
     control::MotionShape shape = control::MotionShape::kQuintic;
     control::JointLimits limits;
   } queued_;
+
+  CartesianPath* cartesian_ = nullptr;
+  control::JointReference cartesian_reference_;  ///< a path's sample, taken only when it succeeds
+  std::size_t circle_runs_ = 0;
 
   bool jog_expired_ = false;
   rt::Nanos jog_deadline_ = 0;

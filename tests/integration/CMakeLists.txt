@@ -1,6 +1,7 @@
 motion_test(cycle_allocation_test LABELS integration
   SOURCES cycle_allocation_test.cpp
   LIBS motion_daemon motion_alloc_trap)
+target_compile_definitions(cycle_allocation_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
 
 motion_test(motiond_cli_test LABELS integration
   SOURCES motiond_cli_test.cpp
@@ -25,7 +26,7 @@ motion_test(motiond_dds_test LABELS integration
   SOURCES motiond_dds_test.cpp
   LIBS motion_config motion_test_subprocess nlohmann_json::nlohmann_json)
 target_compile_definitions(motiond_dds_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>"
-  MOTIONCTL_PATH="$<TARGET_FILE:motionctl>")
+  MOTIONCTL_PATH="$<TARGET_FILE:motionctl>" MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
 add_dependencies(motiond_dds_test motiond motionctl)
 
 # The cycle as the assembly builds it, on in-process buses: drive modes on a CANopen segment of
@@ -40,3 +41,9 @@ if(TARGET motion-bench)
   target_compile_definitions(motion_bench_cli_test PRIVATE MOTION_BENCH_PATH="$<TARGET_FILE:motion-bench>")
   add_dependencies(motion_bench_cli_test motion-bench)
 endif()
+
+# The delta-3 example's circle through the cycle, held to the bound its gains give.
+motion_test(delta_circle_test LABELS integration
+  SOURCES delta_circle_test.cpp
+  LIBS motion_daemon)
+target_compile_definitions(delta_circle_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")

@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include <algorithm>
+#include <array>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +70,13 @@ GroupCommand move_to(std::uint64_t sequence, control::MotionShape shape, double 
   m.shape = shape;
   m.velocity_limit_rad_s = 1.0;
   return m;
+}
+
+std::string test_read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -166,6 +176,96 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   EXPECT_EQ(state_at(7290), GroupState::kEnabled);
   EXPECT_NEAR(task.samples.at(8590).position_rad[0], 0.0, 5e-3);
   EXPECT_EQ(state_at(kEnd - 10), GroupState::kDisabled);
+}
+
+// The delta-3's RT paths: the tool point's forward kinematics in every cycle, the program
+// circle through the IK every cycle, and an operator's Cartesian line (its trajectory built in
+// place in the cycle that takes it), all on the trapped thread.
+class CartesianLineTask final : public rt::CycleTask {
+ public:
+  explicit CartesianLineTask(daemon::MotionCycle& cycle) : cycle_(cycle) {}
+  bool run_cycle(const rt::CycleTiming& t, rt::PhaseTimes& phases) noexcept override {
+    if (t.cycle == 10) cycle_.commands().try_push(command(GroupCommand::Type::kEnable, 1));
+    if (t.cycle == line_at && !samples.empty()) {
+      // From rest where the reference stands, as the command check hands it over.
+      GroupCommand c = command(GroupCommand::Type::kCartesianMove, 2);
+      c.cartesian_target_m = target_m;
+      c.duration_s = 1.0;
+      for (std::size_t i = 0; i < 3; ++i) c.checked_from_rad[i] = samples.back().reference_rad[i];
+      cycle_.commands().try_push(c);
+    }
+    const bool more = cycle_.run_cycle(t, phases);
+    daemon::CycleSample s;
+    while (cycle_.samples().try_pop(s)) samples.push_back(s);
+    rt::Event e;
+    while (cycle_.events().pop(e)) events.push_back(e);
+    return more && t.cycle < last_cycle;
+  }
+  std::uint64_t line_at = 500;
+  std::uint64_t last_cycle = 2500;
+  std::array<double, 3> target_m{0.03, 0.02, -0.5};
+  std::vector<daemon::CycleSample> samples;
+  std::vector<rt::Event> events;
+
+ private:
+  daemon::MotionCycle& cycle_;
+};
+
+TEST(CycleAllocation, DeltaCircleAndCartesianLineWithoutHeapUse) {
+  const std::string example = std::string(MOTION_EXAMPLES_DIR) + "/delta_circle.yaml";
+  {
+    const config::Config cfg = config::load_file(example);
+    auto cycle = daemon::build_motion_cycle(cfg);
+    cycle->activate();
+    test::ScriptedTask task(*cycle);
+    task.last_cycle = 9000;  // the approach, the dwell and most of a revolution
+    task.samples.reserve(task.last_cycle + 100);
+    task.events.reserve(1000);
+    rt::SimClock clock;
+    rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+    std::uint64_t allocations = 0;
+    {
+      test::AllocTrapScope trap;
+      loop.run();
+      allocations = test::alloc_trap_count();
+    }
+    cycle->deactivate();
+    EXPECT_EQ(allocations, 0u);
+    ASSERT_GE(task.samples.size(), task.last_cycle);
+    const auto on_circle = std::count_if(task.samples.begin(), task.samples.end(),
+                                         [](const auto& s) { return s.source == daemon::MotionSource::kCartesian; });
+    EXPECT_GT(on_circle, 5000);
+    EXPECT_TRUE(task.samples.back().tcp_valid);
+  }
+  {
+    std::string yaml = test_read(example);
+    yaml = replaced(yaml, "program:\n  group: delta", "program:\n  enabled: false\n  group: delta");
+    const config::Config cfg = config::load_string(yaml, example);
+    auto cycle = daemon::build_motion_cycle(cfg);
+    cycle->activate();
+    CartesianLineTask task(*cycle);
+    task.samples.reserve(task.last_cycle + 100);
+    task.events.reserve(1000);
+    rt::SimClock clock;
+    rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+    std::uint64_t allocations = 0;
+    {
+      test::AllocTrapScope trap;
+      loop.run();
+      allocations = test::alloc_trap_count();
+    }
+    cycle->deactivate();
+    EXPECT_EQ(allocations, 0u);
+    ASSERT_GE(task.samples.size(), task.last_cycle);
+    for (const auto& e : task.events) EXPECT_NE(e.code, rt::EventCode::kCommandRejected) << "cycle " << e.cycle << " why " << e.limit;
+    EXPECT_EQ(task.samples.at(task.line_at + 10).source, daemon::MotionSource::kCartesian);
+    EXPECT_EQ(task.samples.back().source, daemon::MotionSource::kHold);  // the line ended
+    const auto& last = task.samples.back();
+    ASSERT_TRUE(last.tcp_valid);
+    // At rest the law's model (b) holds gravity exactly and friction is zero: what is left is
+    // the encoder's quantum through J, far below a millimetre.
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(last.tcp_m[k], task.target_m[k], 1e-3) << k;
+  }
 }
 
 TEST(AllocTrap, CountsAllocationsOfTheArmedThread) {

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <memory>
+
+#include "config/config.hpp"
+#include "control/kinematics/kinematics.hpp"
+
+namespace motion::daemon {
+
+/// The kinematics of a group's robot, when its axes are exactly the axes of a bus with a robot
+/// file, in order: `plant: delta3` gives the delta-3's closed form (control/kinematics/
+/// delta3_kinematics.hpp), `plant: chain` the chain's tool point (its last link's frame) as a
+/// position task solved by damped least squares within the axes' position limits. Null for every
+/// other group (the closed-form 2-link plants name no robot). Each call builds a new instance,
+/// one per thread that uses it. Set-up only; throws std::runtime_error naming the bus.
+std::unique_ptr<control::Kinematics> group_kinematics(const config::Config& config, const config::GroupConfig& group);
+
+/// Why a group has no kinematics, for replies; empty when it has.
+std::string no_kinematics_reason(const config::Config& config, const config::GroupConfig& group);
+
+}  // namespace motion::daemon
