@@ -22,9 +22,10 @@ enum class CommandKind : std::uint8_t {
   kJog = 7,         ///< velocity `values` (rad/s) until the deadman deadline passes
   kSetGains = 8,    ///< new gains for the listed axes, swapped at a cycle boundary
   kSetLaw = 9,      ///< a different control law; only while disabled
+  kMoveCartesian = 10,  ///< a straight line of the tool point to `values` = x, y, z (m), from rest
 };
 inline constexpr std::uint8_t kCommandKindMin = 1;
-inline constexpr std::uint8_t kCommandKindMax = 9;
+inline constexpr std::uint8_t kCommandKindMax = 10;
 
 enum class TrajectoryType : std::uint8_t { kQuintic = 0, kTrapezoidal = 1, kJerkLimited = 2 };
 inline constexpr std::uint8_t kTrajectoryTypeCount = 3;
@@ -65,6 +66,8 @@ struct CommandRequest {
   rt::Nanos deadline_ns = 0;             ///< jog deadman, relative to receipt
   AxisGains gains;
   std::string law;
+  double duration_s = 0.0;  ///< move_cartesian: at least this long; 0 = as short as the limits allow
+  std::string group;        ///< move_cartesian: the group's name; empty = the group served
 };
 
 inline constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -93,6 +96,11 @@ struct Command {
   rt::Nanos received = 0;                      ///< CLOCK_MONOTONIC at validation
   AxisGains gains;
   std::array<char, kMaxLawName + 1> law{};     ///< NUL-terminated
+  /// move_cartesian: the tool point's goal (m), and what the owner's motion check fills in: how
+  /// long the line takes and the joint position it walked the line from.
+  std::array<double, 3> cartesian_target_m{};
+  double duration_s = 0.0;
+  std::array<double, kMaxAxes> checked_from_rad{};
 };
 
 /// The answer to one command.

@@ -40,7 +40,8 @@ bool needs_axes(CommandKind kind) {
 }
 
 bool motion_kind(CommandKind kind) {
-  return kind == CommandKind::kMove || kind == CommandKind::kTrajectory || kind == CommandKind::kJog;
+  return kind == CommandKind::kMove || kind == CommandKind::kTrajectory || kind == CommandKind::kJog ||
+         kind == CommandKind::kMoveCartesian;
 }
 
 std::optional<Verdict> check_state(CommandKind kind, GroupState state) {
@@ -62,6 +63,11 @@ std::optional<Verdict> check_state(CommandKind kind, GroupState state) {
       break;
     case CommandKind::kSetLaw:
       if (state != GroupState::kDisabled) return reject(RejectReason::kWrongState, "set-law refused" + in + ": only while disabled");
+      break;
+    case CommandKind::kMoveCartesian:
+      // From rest only: the line is walked from where the group stands.
+      if (state == GroupState::kMoving) return reject(RejectReason::kWrongState, "move-cartesian refused" + in + ": wait for the motion to end");
+      if (state != GroupState::kEnabled) return reject(RejectReason::kWrongState, "move-cartesian refused" + in + ": enable first");
       break;
     case CommandKind::kDisable:
     case CommandKind::kQuickStop:
@@ -131,7 +137,24 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     }
   }
 
-  if (motion_kind(kind) && kind != CommandKind::kJog) {
+  if (kind == CommandKind::kMoveCartesian) {
+    if (!request.group.empty() && request.group != context.group) {
+      return reject(RejectReason::kMalformed, "unknown group '" + request.group + "' (motiond serves group '" + context.group +
+                                                  "' over DDS)");
+    }
+    if (request.values.size() != 3) {
+      return reject(RejectReason::kMalformed, "move-cartesian needs x, y, z, got " + std::to_string(request.values.size()) + " values");
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!std::isfinite(request.values[k])) return reject(RejectReason::kNonFinite, std::string("target ") + "xyz"[k] + " is not finite");
+      cmd.cartesian_target_m[k] = request.values[k];
+    }
+    if (!std::isfinite(request.duration_s)) return reject(RejectReason::kNonFinite, "duration is not finite");
+    if (request.duration_s < 0.0) return reject(RejectReason::kOutOfLimits, "duration " + fmt(request.duration_s) + " s is negative");
+    cmd.duration_s = request.duration_s;
+  }
+
+  if (motion_kind(kind) && kind != CommandKind::kJog && kind != CommandKind::kMoveCartesian) {
     if (request.trajectory_type >= kTrajectoryTypeCount) {
       return reject(RejectReason::kMalformed, "unknown trajectory type " + std::to_string(request.trajectory_type));
     }
@@ -236,6 +259,7 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     case CommandKind::kDisable:
     case CommandKind::kQuickStop:
     case CommandKind::kFaultReset:
+    case CommandKind::kMoveCartesian:
       break;
   }
   if (context.motion_check && motion_kind(kind)) {

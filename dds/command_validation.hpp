@@ -24,11 +24,14 @@ struct ValidationContext {
   std::vector<AxisLimits> axes;           ///< the group's axes, in group order
   GroupState state = GroupState::kDisabled;
   std::vector<std::string> laws{"pid"};   ///< law names set-law accepts
+  std::string group;                      ///< the group's name (a command naming another is refused)
   rt::Nanos max_jog_deadline_ns = 500 * rt::kNanosPerMilli;
   /// The owner's last word on a motion command that passed every check above (e.g. whether a
-  /// trajectory can be followed within the limits from where the group is): a non-empty message
-  /// refuses it with kOutOfLimits. Runs on the validating thread; may be empty.
-  std::function<std::string(const Command&)> motion_check;
+  /// trajectory can be followed within the limits from where the group is, whether a Cartesian
+  /// line stays within reach): a non-empty message refuses it with kOutOfLimits. It may complete
+  /// the command with what it found (a Cartesian line's duration and start). Runs on the
+  /// validating thread; may be empty.
+  std::function<std::string(Command&)> motion_check;
   /// The owner's word on whether the group, as it is now, can take a command that passed every
   /// check above, for what only the owner knows (e.g. set-gains needs the law in use to take
   /// gains): a non-empty message refuses it with kWrongState. Validating thread; may be empty.

@@ -26,6 +26,7 @@ const char* command_kind_name(CommandKind kind) noexcept {
     case CommandKind::kJog: return "jog";
     case CommandKind::kSetGains: return "set-gains";
     case CommandKind::kSetLaw: return "set-law";
+    case CommandKind::kMoveCartesian: return "move-cartesian";
   }
   return "unknown";
 }

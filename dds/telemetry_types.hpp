@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct CycleTelemetry {
   GroupState group_state = GroupState::kDisabled;
   std::uint8_t axis_count = 0;
   std::array<AxisTelemetry, kMaxAxes> axes{};
+  /// The tool centre point (m, the robot's base frame): forward kinematics of the measured
+  /// joints. Only a group whose robot has kinematics has one; else invalid and NaN.
+  bool tcp_valid = false;
+  std::array<double, 3> tcp_m{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct AxisGains {

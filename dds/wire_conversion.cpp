@@ -1,6 +1,7 @@
 #include "dds/wire_conversion.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace motion::dds {
 
@@ -23,6 +24,11 @@ void to_wire(const CycleTelemetry& in, msg::CycleSample& out) {
     s.drive_state(a.drive_state);
     s.mode(static_cast<char>(a.mode));
   }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.tcp_valid(in.tcp_valid);
+  out.tcp_x_m(in.tcp_valid ? in.tcp_m[0] : nan);
+  out.tcp_y_m(in.tcp_valid ? in.tcp_m[1] : nan);
+  out.tcp_z_m(in.tcp_valid ? in.tcp_m[2] : nan);
 }
 
 CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
@@ -45,6 +51,8 @@ CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
     a.drive_state = s.drive_state();
     a.mode = static_cast<std::int8_t>(s.mode());
   }
+  out.tcp_valid = in.tcp_valid();
+  if (out.tcp_valid) out.tcp_m = {in.tcp_x_m(), in.tcp_y_m(), in.tcp_z_m()};
   return out;
 }
 
@@ -192,6 +200,8 @@ msg::Command to_wire(const CommandRequest& in) {
   out.gains().kd(in.gains.kd);
   out.gains().kaw(in.gains.kaw);
   out.law(in.law);
+  out.duration_s(in.duration_s);
+  out.group(in.group);
   return out;
 }
 
@@ -211,6 +221,8 @@ CommandRequest from_wire(const msg::Command& in) {
   out.deadline_ns = in.deadline_ns();
   out.gains = AxisGains{in.gains().kp(), in.gains().ki(), in.gains().kd(), in.gains().kaw()};
   out.law = in.law().to_string();
+  out.duration_s = in.duration_s();
+  out.group = in.group().to_string();
   return out;
 }
 

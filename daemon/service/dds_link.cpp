@@ -8,6 +8,8 @@
 
 #include "config/hash.hpp"
 #include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/cartesian_limits.hpp"
+#include "daemon/assembly/kinematics_factory.hpp"
 #include "daemon/cycle/trajectory_command.hpp"
 #include "dds/command_types.hpp"
 #include "dds/motiond_dds.hpp"
@@ -59,6 +61,7 @@ dds::MotiondDdsSetup make_setup(const config::Config& c) {
     s.validation.axes.push_back({a.name, a.position_min_rad, a.position_max_rad, a.velocity_limit_rad_s,
                                  a.acceleration_limit_rad_s2, a.jerk_limit_rad_s3});
   }
+  s.validation.group = g.name;
   s.validation.laws.clear();  // the context's default names pid alone
   for (const config::LawKind law : prepared_laws(c, g)) s.validation.laws.emplace_back(config::word_of(law));
   return s;
@@ -117,6 +120,12 @@ bool translate(const dds::Command& in, std::size_t axis_count, const std::vector
         for (std::size_t i = 0; i < in.axis_count; ++i) out.waypoint_rad[w][in.axes[i]] = in.waypoints[w].positions_rad[i];
       }
       return true;
+    case dds::CommandKind::kMoveCartesian:
+      out.type = GroupCommand::Type::kCartesianMove;
+      out.cartesian_target_m = in.cartesian_target_m;
+      out.duration_s = in.duration_s;
+      out.checked_from_rad = in.checked_from_rad;
+      return true;
     case dds::CommandKind::kSetLaw: {
       const std::optional<config::LawKind> law = config::parse_word<config::LawKind>(in.law.data());
       const auto it = law ? std::find(laws.begin(), laws.end(), *law) : laws.end();
@@ -160,8 +169,11 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   axis_limits_ = group_joint_limits(config, g);
   last_reference_.setZero(static_cast<Eigen::Index>(axis_count_));
   scratch_ = std::make_unique<control::PlannedMotion>();
+  kinematics_ = group_kinematics(config, g);
+  no_kinematics_ = no_kinematics_reason(config, g);
+  axis_names_ = g.axes;
   dds::MotiondDdsSetup setup = make_setup(config);
-  setup.validation.motion_check = [this](const dds::Command& c) { return check_motion(c); };
+  setup.validation.motion_check = [this](dds::Command& c) { return check_motion(c); };
   setup.validation.state_check = [this](const dds::Command& c) { return check_state(c); };
   dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
@@ -170,7 +182,23 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
 
 DdsLink::~DdsLink() = default;
 
-std::string DdsLink::check_motion(const dds::Command& command) {
+std::string DdsLink::check_motion(dds::Command& command) {
+  if (command.kind == dds::CommandKind::kMoveCartesian) {
+    if (!kinematics_) return {};  // check_state says why
+    control::JointVector from;
+    {
+      std::lock_guard<std::mutex> lock(reference_mutex_);
+      if (!have_reference_) return "the group's position is not known yet";
+      from = last_reference_;
+    }
+    // Walked here, before anything moves; the cycle runs exactly this line, from exactly there.
+    const control::Vec3 target(command.cartesian_target_m[0], command.cartesian_target_m[1], command.cartesian_target_m[2]);
+    const LinePlan plan = plan_cartesian_line(*kinematics_, from, target, command.duration_s, axis_limits_, axis_names_);
+    if (!plan.refusal.empty()) return plan.refusal;
+    command.duration_s = plan.duration_s;
+    for (Eigen::Index i = 0; i < from.size(); ++i) command.checked_from_rad[static_cast<std::size_t>(i)] = from[i];
+    return {};
+  }
   if (command.kind != dds::CommandKind::kTrajectory) return {};
   GroupCommand c;
   if (!translate(command, axis_count_, laws_, c)) return {};
@@ -188,6 +216,7 @@ std::string DdsLink::check_motion(const dds::Command& command) {
 }
 
 std::string DdsLink::check_state(const dds::Command& command) {
+  if (command.kind == dds::CommandKind::kMoveCartesian) return kinematics_ ? std::string() : no_kinematics_;
   if (command.kind != dds::CommandKind::kSetGains) return {};
   std::lock_guard<std::mutex> lock(reference_mutex_);
   const config::LawKind law = checked_law_index_ < laws_.size() ? laws_[checked_law_index_] : laws_.front();
@@ -224,6 +253,8 @@ void DdsLink::on_sample(const CycleSample& s) {
     a.drive_state = static_cast<std::uint8_t>(drivers::cia402::decode_state(s.statusword[i]));
     a.mode = static_cast<std::int8_t>(s.mode[i]);
   }
+  t.tcp_valid = s.tcp_valid;
+  t.tcp_m = s.tcp_m;
   last_state_ = s.state;
   dds_->publish_cycle(t);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/config.hpp"
+#include "control/kinematics/kinematics.hpp"
 #include "control/trajectory/planned_motion.hpp"
 #include "daemon/cycle/cycle_sample.hpp"
 #include "daemon/cycle/motion_cycle.hpp"
@@ -47,7 +48,7 @@ class DdsLink {
   std::uint8_t law_index_ = 0;
   /// Whether a trajectory can be followed from the group's latest reference: answered to the
   /// client before the command is queued (the cycle checks again, from where it then is).
-  std::string check_motion(const dds::Command& command);
+  std::string check_motion(dds::Command& command);
   /// Whether the law in use takes the command (set-gains sets PID gains): answered to the client
   /// instead of a reply "accepted" for a command the cycle would then refuse.
   std::string check_state(const dds::Command& command);
@@ -58,6 +59,11 @@ class DdsLink {
   control::JointVector last_reference_;
   bool have_reference_ = false;
   std::unique_ptr<control::PlannedMotion> scratch_;  ///< large: allocated once
+  /// The group's robot kinematics for the command thread's Cartesian checks (the cycle has its
+  /// own instance); null when the robot has none, and then why.
+  std::unique_ptr<control::Kinematics> kinematics_;
+  std::string no_kinematics_;
+  std::vector<std::string> axis_names_;
   std::unique_ptr<dds::StatsReport> report_;  // large (histograms): allocated once
   std::unique_ptr<dds::MotiondDds> dds_;
   GroupState last_state_ = GroupState::kDisabled;

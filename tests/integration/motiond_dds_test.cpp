@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -158,6 +159,83 @@ TEST_F(MotiondDds, TrajectoryAndLawChangeAsAnOperatorSendsThem) {
   ASSERT_TRUE(wait_for_state("enabled"));
   now = status();
   EXPECT_NEAR(now["axes"][1]["position_rad"].get<double>(), 0.0, 0.01);
+}
+
+// A group without kinematics has no tool point: the state says so, a Cartesian move is refused.
+TEST_F(MotiondDds, AGroupWithoutKinematicsHasNoToolPointAndRefusesCartesianMoves) {
+  const auto first = status();
+  ASSERT_TRUE(first.is_object());
+  ASSERT_TRUE(first.contains("tcp"));
+  EXPECT_TRUE(first["tcp"].is_null());
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const auto refused = ctl({"move", "--cartesian", "0.5,0,0"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find("no kinematics"), std::string::npos) << refused.output;
+}
+
+// The delta-3 example, program off, as an operator drives its tool point.
+class MotiondDeltaDds : public MotiondDds {
+ protected:
+  void SetUp() override {
+    domain_ = std::to_string(100 + (getpid() + 50) % 100);
+    std::ifstream in(std::string(MOTION_EXAMPLES_DIR) + "/delta_circle.yaml");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    replace(text, "robot: ../robots/delta3.yaml", "robot: " + std::string(MOTION_EXAMPLES_DIR) + "/../robots/delta3.yaml");
+    replace(text, "program:\n  group: delta", "program:\n  enabled: false\n  group: delta");
+    text += "dds:\n  domain_id: " + domain_ + "\n";
+    config_path_ = temp_path("delta.yaml");
+    std::ofstream(config_path_) << text;
+    daemon_ = std::make_unique<motion::test::BackgroundProcess>(
+        MOTIOND_PATH, std::vector<std::string>{"--config", config_path_, "--clock", "real"}, temp_path("delta.log"));
+  }
+  std::array<double, 3> tcp() {
+    const auto s = status();
+    EXPECT_TRUE(s.is_object() && s["tcp"].is_object()) << s.dump();
+    if (!s.is_object() || !s["tcp"].is_object()) return {};
+    return {s["tcp"]["x_m"].get<double>(), s["tcp"]["y_m"].get<double>(), s["tcp"]["z_m"].get<double>()};
+  }
+};
+
+TEST_F(MotiondDeltaDds, CartesianMovesAreCheckedBeforeAnythingMovesAndTheStateCarriesTheToolPoint) {
+  const auto home = tcp();
+  EXPECT_LT(home[2], 0.0);  // the platform hangs below the base
+  const auto disabled = ctl({"move", "--cartesian", "0.03,0.02,-0.5"});
+  EXPECT_EQ(disabled.exit_code, 1) << disabled.output;
+  EXPECT_NE(disabled.output.find("enable first"), std::string::npos) << disabled.output;
+
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const auto before = tcp();
+  // Straight down to 2 m below the base: the arms reach their joint limits on the way (before
+  // the forearms are stretched), so it is refused with where on the line and why; nothing moved.
+  const auto far = ctl({"move", "--cartesian", "0,0,-2"});
+  EXPECT_EQ(far.exit_code, 1) << far.output;
+  EXPECT_NE(far.output.find("outside the joint limits at s = "), std::string::npos) << far.output;
+  EXPECT_NE(far.output.find("out_of_limits"), std::string::npos) << far.output;
+  const auto too_quick = ctl({"move", "--cartesian", "0.03,0.02,-0.5", "--duration", "0.01"});
+  EXPECT_EQ(too_quick.exit_code, 1) << too_quick.output;
+  EXPECT_NE(too_quick.output.find("needs at least"), std::string::npos) << too_quick.output;
+  const auto other = ctl({"move", "--cartesian", "0.03,0.02,-0.5", "--group", "nope"});
+  EXPECT_EQ(other.exit_code, 1) << other.output;
+  EXPECT_NE(other.output.find("unknown group"), std::string::npos) << other.output;
+  const auto still = tcp();
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(still[k], before[k], 1e-4) << k;  // nothing moved
+
+  const auto moved = ctl({"move", "--cartesian", "0.03,0.02,-0.5", "--group", "delta", "--duration", "1.0"});
+  ASSERT_EQ(moved.exit_code, 0) << moved.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_TRUE(wait_for_state("enabled"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto there = tcp();
+  const double goal[3] = {0.03, 0.02, -0.5};
+  // At rest model (b) holds gravity exactly and friction is zero: the quantum through J remains.
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(there[k], goal[k], 1e-3) << k;
+  // The text view shows it too.
+  const auto text = ctl({"status"});
+  EXPECT_NE(text.output.find("tcp (m)"), std::string::npos) << text.output;
 }
 
 }  // namespace

@@ -133,6 +133,8 @@ json status_json(const motion::dds::StateSample& s, const std::optional<motion::
                     {"mode", a.mode}});
   }
   json j{{"group_state", motion::dds::group_state_name(s.group_state)}, {"cycle", c.cycle}, {"t_k_ns", c.t_k}, {"axes", axes}};
+  // The tool point, for a group whose robot has kinematics; null for every other group.
+  j["tcp"] = c.tcp_valid ? json{{"x_m", c.tcp_m[0]}, {"y_m", c.tcp_m[1]}, {"z_m", c.tcp_m[2]}} : json(nullptr);
   if (stats) {
     j["stats"] = {{"cycles", stats->cycles},
                   {"overruns", stats->overruns},
@@ -164,6 +166,34 @@ void print_status(const motion::dds::StateSample& s, const std::optional<motion:
     std::printf("%-3zu %-12s %12.6f %12.6f %10.3f %12.6f %12.3e  %-22s %4d\n", i, s.axis_names[i].c_str(), a.position_rad,
                 a.velocity_rad_s, a.torque_nm, a.reference_rad, a.following_error_rad, drive_state_name(a.drive_state), a.mode);
   }
+  if (c.tcp_valid) {
+    std::printf("tcp (m)  x %.6f  y %.6f  z %.6f\n", c.tcp_m[0], c.tcp_m[1], c.tcp_m[2]);
+  } else {
+    std::printf("tcp      none (the group's robot has no kinematics)\n");
+  }
+}
+
+// "X,Y,Z" → three numbers (m).
+std::vector<double> parse_point(const std::string& text) {
+  std::vector<double> out;
+  try {
+    for (std::size_t at = 0; at <= text.size();) {
+      const auto comma = text.find(',', at);
+      const std::string item = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument("number");
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+  } catch (const std::exception&) {
+    out.clear();
+  }
+  if (out.size() != 3) {
+    std::cerr << "motionctl: --cartesian '" << text << "' is not X,Y,Z (metres)\n";
+    throw Exit{kExitError};
+  }
+  return out;
 }
 
 CommandRequest simple(CommandKind kind) {
@@ -235,13 +265,24 @@ int main(int argc, char** argv) {
   auto* stop = app.add_subcommand("stop", "quick stop (group stop)");
   auto* reset = app.add_subcommand("reset", "fault reset");
 
-  auto* move = app.add_subcommand("move", "move axes to positions");
+  auto* move = app.add_subcommand("move", "move axes to positions, or the tool point along a line (--cartesian)");
   std::vector<std::string> move_axes;
   std::vector<double> move_positions;
   double move_v = 0.0, move_a = 0.0, move_j = 0.0;
   std::string move_profile = "quintic";
-  move->add_option("--axis", move_axes, "axis name or index (repeat for several)")->required();
-  move->add_option("--position", move_positions, "target (rad), one per --axis")->required();
+  std::string move_cartesian, move_group;
+  double move_duration = 0.0;
+  auto* axis_opt = move->add_option("--axis", move_axes, "axis name or index (repeat for several)");
+  auto* position_opt = move->add_option("--position", move_positions, "target (rad), one per --axis");
+  auto* cartesian_opt = move->add_option("--cartesian", move_cartesian,
+                                         "X,Y,Z (m): a straight line of the tool point from where it is, through the "
+                                         "robot's IK; checked for reach and singularity before anything moves");
+  move->add_option("--group", move_group, "with --cartesian: the group (default: the one motiond serves)")->needs(cartesian_opt);
+  move->add_option("--duration", move_duration, "with --cartesian: seconds, at least; 0 = as short as the limits allow")
+      ->needs(cartesian_opt)
+      ->check(CLI::NonNegativeNumber);
+  axis_opt->excludes(cartesian_opt);
+  position_opt->excludes(cartesian_opt);
   move->add_option("--velocity", move_v, "velocity limit (rad/s); 0 = the axis limit");
   move->add_option("--acceleration", move_a, "acceleration limit (rad/s^2)");
   move->add_option("--jerk", move_j, "jerk limit (rad/s^3)");
@@ -340,7 +381,17 @@ int main(int argc, char** argv) {
     if (disable->parsed()) Session(g, true).command(simple(CommandKind::kDisable));
     if (stop->parsed()) Session(g, true).command(simple(CommandKind::kQuickStop));
     if (reset->parsed()) Session(g, true).command(simple(CommandKind::kFaultReset));
-    if (move->parsed()) {
+    if (move->parsed() && !move_cartesian.empty()) {
+      CommandRequest r = simple(CommandKind::kMoveCartesian);
+      r.values = parse_point(move_cartesian);
+      r.group = move_group;
+      r.duration_s = move_duration;
+      Session(g, true).command(r);
+    } else if (move->parsed()) {
+      if (move_axes.empty() || move_positions.empty()) {
+        std::cerr << "motionctl: move needs --axis and --position, or --cartesian X,Y,Z\n";
+        throw Exit{kExitError};
+      }
       CommandRequest r = simple(CommandKind::kMove);
       r.axes = move_axes;
       r.values = move_positions;

@@ -345,5 +345,51 @@ TEST(CommandValidation, TheOwnersStateCheckRefusesAsAWrongState) {
   EXPECT_EQ(asked, 2);
 }
 
+// A Cartesian move: x, y, z, finite, from rest only, for the group served; the owner's motion
+// check walks the line and completes the command with what it found.
+TEST(CommandValidation, ACartesianMoveIsCheckedAndCompletedByTheOwner) {
+  ValidationContext c = context();
+  c.group = "arm";
+  c.motion_check = [](Command& cmd) -> std::string {
+    if (cmd.cartesian_target_m[2] < -1.0) return "out of reach at s = 0.5 m";
+    cmd.duration_s = 0.75;
+    cmd.checked_from_rad[1] = 0.25;
+    return "";
+  };
+  CommandRequest r = request(CommandKind::kMoveCartesian);
+  r.values = {0.1, 0.2, -0.5};
+  const Verdict ok = validate_command(r, c);
+  ASSERT_TRUE(ok.accepted()) << ok.message;
+  EXPECT_EQ(ok.command.cartesian_target_m[0], 0.1);
+  EXPECT_EQ(ok.command.cartesian_target_m[1], 0.2);
+  EXPECT_EQ(ok.command.cartesian_target_m[2], -0.5);
+  EXPECT_EQ(ok.command.duration_s, 0.75);
+  EXPECT_EQ(ok.command.checked_from_rad[1], 0.25);
+
+  CommandRequest far = r;
+  far.values = {0.0, 0.0, -2.0};
+  const Verdict refused = validate_command(far, c);
+  EXPECT_EQ(refused.reason, RejectReason::kOutOfLimits);
+  EXPECT_EQ(refused.message, "out of reach at s = 0.5 m");
+
+  CommandRequest two = r;
+  two.values = {0.1, 0.2};
+  EXPECT_EQ(reason(two, c), RejectReason::kMalformed);
+  CommandRequest nan = r;
+  nan.values[1] = kNaN;
+  EXPECT_EQ(reason(nan, c), RejectReason::kNonFinite);
+  CommandRequest backwards = r;
+  backwards.duration_s = -1.0;
+  EXPECT_EQ(reason(backwards, c), RejectReason::kOutOfLimits);
+  CommandRequest other = r;
+  other.group = "leg";
+  EXPECT_EQ(reason(other, c), RejectReason::kMalformed);
+  CommandRequest named = r;
+  named.group = "arm";
+  EXPECT_TRUE(validate_command(named, c).accepted());
+  EXPECT_EQ(reason(r, context(GroupState::kMoving)), RejectReason::kWrongState);
+  EXPECT_EQ(reason(r, context(GroupState::kDisabled)), RejectReason::kWrongState);
+}
+
 }  // namespace
 }  // namespace motion::dds

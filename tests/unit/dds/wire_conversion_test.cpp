@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -56,6 +57,43 @@ TEST(WireConversion, CommandRoundTripsThroughCdr) {
   EXPECT_EQ(back.deadline_ns, r.deadline_ns);
   EXPECT_EQ(back.gains.kaw, 4.0);
   EXPECT_EQ(back.law, "pid");
+  EXPECT_EQ(back.duration_s, 0.0);
+  EXPECT_EQ(back.group, "");
+
+  CommandRequest cartesian;
+  cartesian.kind = static_cast<std::uint8_t>(CommandKind::kMoveCartesian);
+  cartesian.values = {0.03, 0.02, -0.5};
+  cartesian.duration_s = 1.25;
+  cartesian.group = "delta";
+  msg::Command cw = to_wire(cartesian);
+  const CommandRequest cback = from_wire(through_cdr<msg::CommandPubSubType>(cw));
+  EXPECT_EQ(cback.values, cartesian.values);
+  EXPECT_EQ(cback.duration_s, 1.25);
+  EXPECT_EQ(cback.group, "delta");
+}
+
+// The tool point travels when there is one, and reads back absent (NaN) when there is none.
+TEST(WireConversion, ToolPointRoundTripsAndItsAbsenceIsFlagged) {
+  CycleTelemetry with;
+  with.axis_count = 3;
+  with.tcp_valid = true;
+  with.tcp_m = {0.01, -0.02, -0.55};
+  msg::CycleSample s;
+  to_wire(with, s);
+  const CycleTelemetry back = from_wire(through_cdr<msg::CycleSamplePubSubType>(s), GroupState::kEnabled);
+  EXPECT_TRUE(back.tcp_valid);
+  EXPECT_EQ(back.tcp_m, with.tcp_m);
+
+  CycleTelemetry without;
+  without.axis_count = 2;
+  without.tcp_m = {1.0, 2.0, 3.0};  // stale numbers behind an invalid flag never travel
+  msg::CycleSample n;
+  to_wire(without, n);
+  EXPECT_FALSE(n.tcp_valid());
+  EXPECT_TRUE(std::isnan(n.tcp_x_m()) && std::isnan(n.tcp_y_m()) && std::isnan(n.tcp_z_m()));
+  const CycleTelemetry none = from_wire(through_cdr<msg::CycleSamplePubSubType>(n), GroupState::kEnabled);
+  EXPECT_FALSE(none.tcp_valid);
+  for (double x : none.tcp_m) EXPECT_TRUE(std::isnan(x));
 }
 
 TEST(WireConversion, EventRoundTripKeepsRawBytesAndName) {
