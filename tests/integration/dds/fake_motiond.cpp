@@ -127,6 +127,8 @@ void FakeMotiond::apply(const Command& c) {
       law_ = c.law.data();
       break;
     }
+    case CommandKind::kMoveCartesian:
+      break;  // the fake's arm has no tool point (motiond itself refuses the command then)
   }
 }
 
