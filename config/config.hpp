@@ -59,6 +59,19 @@ struct CanDriveConfig {
   std::vector<std::vector<std::vector<int>>> tpdos;
 };
 
+/// The drive, when the axis is on an EtherCAT bus: one CiA 402 slave over CoE, found by its
+/// position on the segment and checked against its SII identity at bring-up.
+struct EthercatDriveConfig {
+  int position = -1;                ///< auto-increment position, 0 = next to the master; -1 = not on EtherCAT
+  std::int64_t vendor_id = 0;       ///< expected SII vendor id; 0 accepts any
+  std::int64_t product_code = 0;    ///< expected SII product code; 0 accepts any
+  DriveMode mode = DriveMode::kCsp; ///< csp, csv, cst
+  double gear_ratio = 1.0;          ///< motor turns per joint turn
+  int rated_torque_mnm = 1000;      ///< 6076h: the drive's rated torque (mN m)
+  std::vector<std::vector<int>> rx_objects;  ///< RxPDO 1600h entries [index, sub]; empty: the mode's default
+  std::vector<std::vector<int>> tx_objects;  ///< TxPDO 1A00h entries [index, sub]
+};
+
 struct AxisConfig {
   std::string name;
   double torque_limit_nm = 100.0;           ///< also the simulated drive's rating
@@ -76,21 +89,26 @@ struct AxisConfig {
   double initial_position_rad = 0.0;        ///< simulated plant's start
   FrictionConfig friction;                  ///< simulated plant's true friction
   CanDriveConfig can;                       ///< the drive, when the axis is on a CANopen bus
+  EthercatDriveConfig ethercat;             ///< the drive, when the axis is on an EtherCAT bus
 };
 
 struct BusConfig {
   std::string name;
-  BackendKind backend = BackendKind::kSim;  ///< sim, canopen
+  BackendKind backend = BackendKind::kSim;  ///< sim, canopen, ethercat
   PlantKind plant = PlantKind::kRigid2Link;  ///< sim plant: rigid_2link, flexible_2link, chain
   std::string robot;                  ///< plant chain: URDF or YAML robot file (relative to the config)
   double joint_stiffness_nm_rad = 10000.0;  ///< plant flexible_2link: K1 = K2
-  std::string interface = "can0";     ///< backend canopen: the SocketCAN interface
+  std::string interface = "can0";     ///< backend canopen: the SocketCAN interface; ethercat: the Ethernet one (required)
   int bitrate_bps = 1000000;          ///< backend canopen: for the bus-load check
   double master_heartbeat_ms = 10;    ///< backend canopen: the master's heartbeat period
   double drive_consumer_time_ms = 100;  ///< backend canopen: each drive's 1016h for the master
   double boot_timeout_ms = 3000;      ///< backend canopen: boot-up deadline
   int stale_after_cycles = 3;         ///< backend canopen: cycles without all TPDOs → feedback stale
   int frame_error_limit = 3;          ///< backend canopen: malformed frames in a row per node → fault
+  double sync0_shift_us = 0.0;        ///< backend ethercat: SYNC0 fires this long after t_k
+  int lost_frame_limit = 3;           ///< backend ethercat: cycle frames lost in a row → fault
+  int wkc_error_limit = 3;            ///< backend ethercat: wrong working counters in a row → fault
+  double watchdog_ms = 100;           ///< backend ethercat: the slaves' process-data watchdog
   int substeps = 10;                  ///< RK4 steps per cycle
   std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order

@@ -104,6 +104,19 @@ std::string canonical_text(const Config& c) {
         }
       }
     }
+    k.put(p + "ethercat.position", a.ethercat.position);
+    k.put(p + "ethercat.vendor_id", a.ethercat.vendor_id);
+    k.put(p + "ethercat.product_code", a.ethercat.product_code);
+    k.put_word(p + "ethercat.mode", a.ethercat.mode);
+    k.put(p + "ethercat.gear_ratio", a.ethercat.gear_ratio);
+    k.put(p + "ethercat.rated_torque_mnm", a.ethercat.rated_torque_mnm);
+    for (const auto* objects : {&a.ethercat.rx_objects, &a.ethercat.tx_objects}) {
+      const std::string key = p + (objects == &a.ethercat.rx_objects ? "ethercat.rx_objects" : "ethercat.tx_objects");
+      k.put(key + ".size", static_cast<std::int64_t>(objects->size()));
+      for (std::size_t j = 0; j < objects->size(); ++j) {
+        for (std::size_t v = 0; v < (*objects)[j].size(); ++v) k.put(at(at(key, j), v), (*objects)[j][v]);
+      }
+    }
     k.put(p + "friction.coulomb_nm", a.friction.coulomb_nm);
     k.put(p + "friction.static_nm", a.friction.static_nm);
     k.put(p + "friction.stribeck_velocity_rad_s", a.friction.stribeck_velocity_rad_s);
@@ -127,6 +140,10 @@ std::string canonical_text(const Config& c) {
     k.put(p + "boot_timeout_ms", b.boot_timeout_ms);
     k.put(p + "stale_after_cycles", b.stale_after_cycles);
     k.put(p + "frame_error_limit", b.frame_error_limit);
+    k.put(p + "sync0_shift_us", b.sync0_shift_us);
+    k.put(p + "lost_frame_limit", b.lost_frame_limit);
+    k.put(p + "wkc_error_limit", b.wkc_error_limit);
+    k.put(p + "watchdog_ms", b.watchdog_ms);
     k.put_names(p + "axes", b.axes);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));

@@ -23,6 +23,7 @@ enum class ClockKind : std::uint8_t {
 enum class BackendKind : std::uint8_t {
   kSim,      ///< a simulated plant behind simulated CiA 402 drives
   kCanOpen,  ///< CiA 402 drives over SocketCAN
+  kEthercat, ///< CiA 402 drives over EtherCAT (CoE) on a raw Ethernet interface
 };
 
 enum class PlantKind : std::uint8_t {
@@ -59,8 +60,8 @@ struct Choice {
 };
 
 inline constexpr std::array<Choice<ClockKind>, 2> kClockChoices{{{ClockKind::kReal, "real"}, {ClockKind::kSim, "sim"}}};
-inline constexpr std::array<Choice<BackendKind>, 2> kBackendChoices{
-    {{BackendKind::kSim, "sim"}, {BackendKind::kCanOpen, "canopen"}}};
+inline constexpr std::array<Choice<BackendKind>, 3> kBackendChoices{
+    {{BackendKind::kSim, "sim"}, {BackendKind::kCanOpen, "canopen"}, {BackendKind::kEthercat, "ethercat"}}};
 inline constexpr std::array<Choice<PlantKind>, 3> kPlantChoices{{{PlantKind::kRigid2Link, "rigid_2link"},
                                                                  {PlantKind::kFlexible2Link, "flexible_2link"},
                                                                  {PlantKind::kChain, "chain"}}};

@@ -104,6 +104,17 @@ void read_can_drive(MapReader& m, CanDriveConfig& c) {
   m.optional("tpdos", c.tpdos);
 }
 
+void read_ethercat_drive(MapReader& m, EthercatDriveConfig& e) {
+  m.required("position", e.position, in_range(0, 65535));
+  m.optional("vendor_id", e.vendor_id, in_range<std::int64_t>(0, 0xFFFFFFFF));
+  m.optional("product_code", e.product_code, in_range<std::int64_t>(0, 0xFFFFFFFF));
+  read_choice(m, "mode", Need::kOptional, e.mode);
+  m.optional("gear_ratio", e.gear_ratio, positive());
+  m.optional("rated_torque_mnm", e.rated_torque_mnm, in_range(1, 1000000));
+  m.optional("rx_objects", e.rx_objects);
+  m.optional("tx_objects", e.tx_objects);
+}
+
 void read_axis(MapReader& m, AxisConfig& a) {
   m.required("name", a.name, non_empty());
   m.required("torque_limit_nm", a.torque_limit_nm, positive());
@@ -125,6 +136,7 @@ void read_axis(MapReader& m, AxisConfig& a) {
   const bool have_initial = m.optional("initial_position_rad", a.initial_position_rad);
   m.map("friction", Need::kOptional, [&a](MapReader& f) { read_friction(f, a.friction); });
   m.map("can", Need::kOptional, [&a](MapReader& c) { read_can_drive(c, a.can); });
+  m.map("ethercat", Need::kOptional, [&a](MapReader& e) { read_ethercat_drive(e, a.ethercat); });
 
   Diagnostics& d = m.diagnostics();
   if (have_min && have_max && !(a.position_min_rad < a.position_max_rad)) {
@@ -150,13 +162,17 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("sync_period_us", b.sync_period_us, in_range(kMinPeriodUs, kMaxPeriodUs));
   m.read("robot", b.plant == PlantKind::kChain ? Need::kRequired : Need::kOptional, b.robot, non_empty());
   m.optional("joint_stiffness_nm_rad", b.joint_stiffness_nm_rad, positive());
-  m.optional("interface", b.interface, non_empty());
+  m.read("interface", b.backend == BackendKind::kEthercat ? Need::kRequired : Need::kOptional, b.interface, non_empty());
   m.optional("bitrate_bps", b.bitrate_bps, in_range(10000, 1000000));
   m.optional("master_heartbeat_ms", b.master_heartbeat_ms, positive());
   m.optional("drive_consumer_time_ms", b.drive_consumer_time_ms, positive());
   m.optional("boot_timeout_ms", b.boot_timeout_ms, positive());
   m.optional("stale_after_cycles", b.stale_after_cycles, in_range(1, 1000));
   m.optional("frame_error_limit", b.frame_error_limit, in_range(1, 1000));
+  m.optional("sync0_shift_us", b.sync0_shift_us, in_range(0.0, 1e6));
+  m.optional("lost_frame_limit", b.lost_frame_limit, in_range(1, 1000));
+  m.optional("wkc_error_limit", b.wkc_error_limit, in_range(1, 1000));
+  m.optional("watchdog_ms", b.watchdog_ms, in_range(1.0, 10000.0));
   m.required("axes", b.axes, min_items<std::string>(1));
 }
 

@@ -38,6 +38,9 @@ class Bus {
   virtual BusStatus receive(rt::Nanos t_k, ProcessImage& image, EventSink& events) noexcept = 0;
   /// Sends `image.command` to apply at t_k (for CAN: RPDOs, then SYNC). RT-safe.
   virtual BusStatus transmit(rt::Nanos t_k, const ProcessImage& image, EventSink& events) noexcept = 0;
+  /// Clears the bus's own latched faults (lost frames, working counters, link), as the operator's
+  /// fault reset does; the drives' faults are reset through their controlwords. RT-safe.
+  virtual void acknowledge_faults() noexcept {}
 };
 
 }  // namespace motion::drivers

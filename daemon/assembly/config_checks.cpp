@@ -1,9 +1,10 @@
 #include "daemon/assembly/config_checks.hpp"
 
 #include "daemon/assembly/buses/canopen_bus_factory.hpp"
+#include "daemon/assembly/buses/ethercat_bus_factory.hpp"
 
 namespace motion::daemon {
 
-std::vector<config::ExtraCheck> config_checks() { return {check_canopen_buses}; }
+std::vector<config::ExtraCheck> config_checks() { return {check_canopen_buses, check_ethercat_buses}; }
 
 }  // namespace motion::daemon

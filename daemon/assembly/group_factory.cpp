@@ -53,8 +53,9 @@ GroupParams group_params(const config::Config& c, std::size_t index) {
     l.velocity_fault_rad_s = a.velocity_fault_rad_s;
     for (const auto& b : c.buses) {
       if (std::find(b.axes.begin(), b.axes.end(), a.name) == b.axes.end()) continue;
-      // A drive on a CANopen bus runs its configured mode; a simulated drive takes the law's torque.
+      // A drive on a CANopen or EtherCAT bus runs its configured mode; a simulated drive takes the law's torque.
       if (b.backend == config::BackendKind::kCanOpen) gp.modes[i] = operating_mode(a.can.mode);
+      if (b.backend == config::BackendKind::kEthercat) gp.modes[i] = operating_mode(a.ethercat.mode);
       // The group holds its axes to the same staleness rule as their bus (docs/faults.md row 5).
       gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));
     }

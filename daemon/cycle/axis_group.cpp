@@ -207,6 +207,13 @@ void AxisGroup::read_feedback() noexcept {
   }
 }
 
+bool AxisGroup::all_feedback_fresh() const noexcept {
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    if (!feedback_[static_cast<std::size_t>(i)]->fresh) return false;
+  }
+  return true;
+}
+
 bool AxisGroup::all_axes_in(DriveState s) const noexcept {
   for (Eigen::Index i = 0; i < params_.dof; ++i) {
     if (drivers::cia402::decode_state(feedback_[static_cast<std::size_t>(i)]->statusword) != s) return false;
@@ -217,7 +224,9 @@ bool AxisGroup::all_axes_in(DriveState s) const noexcept {
 void AxisGroup::sequence(const rt::CycleTiming& timing, rt::EventSink& events) noexcept {
   switch (state_) {
     case GroupState::kDisabled:
-      if (pending_enable_ && !writer_.resetting()) {
+      // The program's own enable waits for every drive to report (an EtherCAT segment reaches
+      // OP some cycles into the run): the law starts from measured positions, never defaults.
+      if (pending_enable_ && !writer_.resetting() && all_feedback_fresh()) {
         pending_enable_ = false;
         law_->reset(state_estimate_);
         set_state(GroupState::kEnabling, events);

@@ -79,6 +79,7 @@ class AxisGroup {
   void set_law(const GroupCommand& c, rt::EventSink& events) noexcept;
   void set_gains(const GroupCommand& c, rt::EventSink& events) noexcept;
   void reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept;
+  bool all_feedback_fresh() const noexcept;
   bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
   GroupSituation situation() const noexcept;
 

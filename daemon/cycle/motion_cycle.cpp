@@ -59,6 +59,10 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
   for (CommandQueue* queue : {commands_.get(), remote_commands_.get()}) {
     for (std::size_t n = 0; n < kMaxCommandsPerCycle && queue->try_pop(command); ++n) {
       if (command.group < groups_.size()) {
+        // A fault reset also clears what the buses latched (an EtherCAT segment's lost frames).
+        if (command.type == GroupCommand::Type::kFaultReset) {
+          for (auto& bus : buses_) bus->acknowledge_faults();
+        }
         events_.set_source(rt::EventSource::kGroup, command.group);
         groups_[command.group]->apply(command, timing.t_k, events_);
       }

@@ -54,7 +54,11 @@ void SafetyMonitor::check(const GroupSituation& where, const CycleFacts& facts,
       if (now.active) stop(finding(EventCode::kNonFinite, axis, 0.0, 0.0));
       continue;
     }
-    stale_cycles_[a] = fb.fresh ? 0 : stale_cycles_[a] + 1;
+    // Stale means a drive that reported stopped reporting. Before its first sample the bus is
+    // still bringing it up (an EtherCAT segment reaches OP some cycles into the run) and its
+    // own start-up deadlines judge it; the group does not enable before then either.
+    reported_[a] = reported_[a] || fb.fresh;
+    stale_cycles_[a] = fb.fresh || !reported_[a] ? 0 : stale_cycles_[a] + 1;
     if (stale_cycles_[a] == params_.stale_limit_cycles && now.active) {
       stop(finding(EventCode::kFeedbackStale, axis, stale_cycles_[a], params_.stale_limit_cycles));
     }

@@ -98,6 +98,7 @@ class SafetyMonitor {
 
   const GroupParams& params_;
   std::array<std::uint32_t, rt::kMaxAxes> stale_cycles_{};
+  std::array<bool, rt::kMaxAxes> reported_{};  ///< a fresh sample was seen since construction (not cleared by reset)
   std::array<bool, rt::kMaxAxes> drive_faulted_{};
 };
 

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <ctime>
 #include <fstream>
@@ -23,6 +24,7 @@
 #include "rt/clock.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/rt_setup.hpp"
+#include "rt/steered_clock.hpp"
 
 namespace motion::daemon {
 namespace {
@@ -78,9 +80,16 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
     return 1;
   }
 
+  // An EtherCAT bus steers the loop's clock to its segment's reference clock (DC): the loop
+  // sleeps on that clock, so t_k stays on the slaves' SYNC0 however the crystals drift.
+  const bool ethercat = std::any_of(config.buses.begin(), config.buses.end(),
+                                    [](const config::BusConfig& b) { return b.backend == config::BackendKind::kEthercat; });
+  auto steered = std::make_unique<rt::SteeredClock>();
+  Transports transports;
+  if (ethercat) transports.ethercat_time_base = steered.get();
   std::unique_ptr<MotionCycle> cycle;
   try {
-    cycle = build_motion_cycle(config);
+    cycle = build_motion_cycle(config, transports);
     cycle->activate();
   } catch (const std::exception& e) {
     spdlog::critical("start-up failed: {}", e.what());
@@ -90,12 +99,15 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   std::unique_ptr<rt::Clock> clock;
   switch (config.clock) {
     case config::ClockKind::kSim: clock = std::make_unique<rt::SimClock>(); break;
-    case config::ClockKind::kReal: clock = std::make_unique<rt::MonotonicClock>(); break;
+    case config::ClockKind::kReal:
+      if (!ethercat) clock = std::make_unique<rt::MonotonicClock>();
+      break;
   }
+  rt::Clock& loop_clock = clock ? *clock : *steered;
   StallHook stall(*cycle, static_cast<std::uint64_t>(config.rt.test_stall_after_cycles));
   const bool stall_hook = config.rt.test_stall_after_cycles > 0;
   if (stall_hook) spdlog::warn("TEST HOOK rt.test_stall_after_cycles: the loop stalls after {} cycles", config.rt.test_stall_after_cycles);
-  rt::CycleLoop loop(*clock, loop_config(config, options.duration_s), stall_hook ? static_cast<rt::CycleTask&>(stall) : *cycle);
+  rt::CycleLoop loop(loop_clock, loop_config(config, options.duration_s), stall_hook ? static_cast<rt::CycleTask&>(stall) : *cycle);
 
   Supervisor supervisor(loop, *cycle, make_naming(config), config.log.status_interval_s);
   ServiceLink service(config, loop, *cycle, supervisor);

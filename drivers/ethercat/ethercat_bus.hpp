@@ -89,7 +89,7 @@ class EthercatBus final : public Bus {
   BusStatus transmit(rt::Nanos t_k, const ProcessImage& image, EventSink& events) noexcept override;
 
   /// Clears latched frame / working-counter / link faults: the explicit reset command. RT-safe.
-  void acknowledge_faults() noexcept { ack_requested_.store(true, std::memory_order_relaxed); }
+  void acknowledge_faults() noexcept override { ack_requested_.store(true, std::memory_order_relaxed); }
 
   StartupPhase phase() const noexcept { return phase_; }
   bool operational() const noexcept { return phase_ == StartupPhase::kOperational; }

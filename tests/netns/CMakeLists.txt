@@ -6,3 +6,11 @@ target_link_libraries(ethercat_netns_test PRIVATE motion_drivers motion_test_sub
   Threads::Threads motion_warnings)
 add_dependencies(ethercat_netns_test motion-ecat-sim)
 gtest_discover_tests(ethercat_netns_test PROPERTIES LABELS ethercat TIMEOUT 120 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+
+# motiond itself on simulated slaves across the pair (config/examples/ethercat/two_drives.yaml).
+add_executable(motiond_netns_test motiond_netns_test.cpp netns_master.cpp veth_pair.cpp)
+target_link_libraries(motiond_netns_test PRIVATE motion_drivers motion_test_subprocess GTest::gtest GTest::gtest_main
+  nlohmann_json::nlohmann_json Threads::Threads motion_warnings)
+target_compile_definitions(motiond_netns_test PRIVATE MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(motiond_netns_test motion-ecat-sim motiond)
+gtest_discover_tests(motiond_netns_test PROPERTIES LABELS ethercat TIMEOUT 120 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,153 @@
+// motiond itself on an EtherCAT segment: config/examples/ethercat/two_drives.yaml (drive 0 in
+// CSP, drive 1 in CST under computed torque) against motion-ecat-sim across a veth pair, the
+// daemon in the master's namespace. It must bring the segment to OP with DC locked, report
+// READY only then, run its program without a fault, and stop the group when frames are lost.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/netns/netns_master.hpp"
+#include "tests/netns/veth_pair.hpp"
+#include "tests/support/subprocess.hpp"
+
+namespace motion::netns {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The loop cycle of the first fault that lost frames cause (the bus's, or the group's stale
+/// feedback), or -1.
+long first_lost_frame_fault(const std::string& log) {
+  long first = -1;
+  for (const char* what : {"fault frame_lost", "fault feedback_stale"}) {
+    const auto at = log.find(what);
+    if (at == std::string::npos) continue;
+    const auto open = log.rfind("[cycle ", at);
+    if (open == std::string::npos) continue;
+    const long cycle = std::stol(log.substr(open + 7));
+    first = first < 0 ? cycle : std::min(first, cycle);
+  }
+  return first;
+}
+
+constexpr long kWholeRun = 1L << 40;
+
+class MotiondEthercat : public ::testing::Test {
+ protected:
+  void start_sim(std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"netns", "exec", pair.segment_ns(), bin_dir() + "/motion-ecat-sim", "--interface",
+                                     pair.segment_if(), "--slaves", "2"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    sim_ = std::make_unique<test::BackgroundProcess>("/usr/sbin/ip", args, dir_ + "ecat_sim.log");
+  }
+  /// The example with this pair's interface and without DDS (the namespace has no network).
+  std::string write_config() {
+    std::string text = read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ethercat/two_drives.yaml");
+    const auto replace = [&text](const std::string& key, const std::string& by) {
+      const auto at = text.find(key);
+      ASSERT_NE(at, std::string::npos) << key;
+      text.replace(at, key.size(), by);
+    };
+    replace("interface: ecat0", "interface: " + pair.master_if());
+    text += "dds:\n  enabled: false\n";
+    const std::string path = dir_ + "two_drives.yaml";
+    std::ofstream(path) << text;
+    return path;
+  }
+  test::ProcessResult run_motiond(double duration_s) {
+    return test::run_process("/usr/sbin/ip", {"netns", "exec", pair.master_ns(), bin_dir() + "/motiond", "--config",
+                                              write_config(), "--duration", std::to_string(duration_s), "--stats-json",
+                                              dir_ + "stats.json"});
+  }
+  nlohmann::json stats() { return nlohmann::json::parse(read_text(dir_ + "stats.json")); }
+
+  struct Outcome {
+    test::ProcessResult process;
+    nlohmann::json stats;
+  };
+  /// Runs motiond for 4 s against a simulator started with `sim_args`, at the example's limits.
+  /// The run counts if no frame was lost before loop cycle `premise_until`: a loaded machine
+  /// without PREEMPT_RT delays the veth's soft interrupts by milliseconds now and then, and
+  /// three frames in a row are a fault, rightly. Up to three runs, each repeat said; a test
+  /// whose runs never kept the premise fails.
+  Outcome run_counted(const std::vector<std::string>& sim_args, long premise_until) {
+    Outcome o;
+    for (int attempt = 1; attempt <= 3; ++attempt) {
+      sim_.reset();
+      start_sim(sim_args);
+      o.process = run_motiond(4.0);
+      o.stats = stats();
+      const long lost = first_lost_frame_fault(o.process.output);
+      if (lost < 0 || lost >= premise_until) return o;
+      std::printf("[ load ] run %d: frames lost at loop cycle %ld, before the test's own events; the run is repeated\n",
+                  attempt, lost);
+    }
+    ADD_FAILURE() << "the machine never kept the premise (no frame lost before the test's events) in 3 runs";
+    return o;
+  }
+
+  VethPair pair;
+  std::string dir_ = ::testing::TempDir() + "motiond_ecat_" + pair.master_if() + "_";
+  std::unique_ptr<test::BackgroundProcess> sim_;
+};
+
+TEST_F(MotiondEthercat, ExampleRunsCspAndCstOnSimulatedSlaves) {
+  const Outcome o = run_counted({}, kWholeRun);
+  const test::ProcessResult& r = o.process;
+  const nlohmann::json& s = o.stats;
+  std::printf("%s", r.output.c_str());
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(s["faults"].get<int>(), 0);
+  EXPECT_NE(r.output.find("ready:"), std::string::npos) << "READY once the segment is operational";
+  // a0, CSP: its target acts two cycles after t_k (one to reach the drive, one to be sampled at
+  // SYNC0), so it lags the reference by v·2T, at most (15/8)·(2 rad / 1 s)·2 ms = 7.5e-3 rad at
+  // the quintic's peak speed; the RMS stays below that. a1, CST: computed torque on the drive's
+  // inertia with the simulated drive's Coulomb friction (0.05 N m) unmodelled; the loop's
+  // stiffness J·ωn² = 0.01·30² N m/rad holds that to 5.6e-3 rad, twice that bounds the RMS.
+  const double period_s = 1e-3;
+  const double csp_bound = 15.0 / 8.0 * 2.0 / 1.0 * 2.0 * period_s;
+  const double cst_bound = 2.0 * 0.05 / (0.01 * 30.0 * 30.0);
+  ASSERT_EQ(s["axes"].size(), 2u);
+  EXPECT_LT(s["axes"][0]["rms_error_rad"].get<double>(), csp_bound);
+  EXPECT_LT(s["axes"][1]["rms_error_rad"].get<double>(), cst_bound);
+  std::printf("[ figure ] motiond on EtherCAT: %lld cycles, wake p99 %.1f us, RMS error a0 (csp) %.2e rad, a1 (cst) %.2e rad\n",
+              s["cycles"].get<long long>(), s["wake_latency_ns"]["p99"].get<double>() / 1e3,
+              s["axes"][0]["rms_error_rad"].get<double>(), s["axes"][1]["rms_error_rad"].get<double>());
+}
+
+TEST_F(MotiondEthercat, LostFramesStopTheGroupWithTheirFault) {
+  // Cyclic frames from 2500 on are lost for 10 cycles: well after OP, within the program.
+  const Outcome o = run_counted({"--drop", "2500:10"}, 2500 - 1 + 3);
+  const test::ProcessResult& r = o.process;
+  const nlohmann::json& s = o.stats;
+  std::printf("%s", r.output.c_str());
+  ASSERT_EQ(r.exit_code, 0) << "a bus fault stops the group, not the daemon";
+  EXPECT_GE(s["faults"].get<int>(), 1);
+  // Frame F is sent in the bus's cycle F − 1; its receive() and the next two find nothing: the
+  // bus faults in cycle F − 1 + lost_frame_limit, and the group stops in that cycle. The log
+  // counts the loop's cycles, which also count the periods a late wake skipped (no frame).
+  const auto at = r.output.find("fault frame_lost");
+  ASSERT_NE(at, std::string::npos) << "the fault is named";
+  const auto open = r.output.rfind("[cycle ", at);
+  ASSERT_NE(open, std::string::npos);
+  const long cycle = std::stol(r.output.substr(open + 7));
+  const long skipped = s["skipped_cycles"].get<long>();
+  EXPECT_GE(cycle, 2500 - 1 + 3);
+  EXPECT_LE(cycle, 2500 - 1 + 3 + skipped) << skipped << " cycles skipped";
+  const auto stop = r.output.find("[cycle " + std::to_string(cycle) + "] group pair state enabled -> stopping");
+  EXPECT_NE(stop, std::string::npos) << "the group stops in the cycle of the fault";
+  std::printf("[ figure ] motiond on EtherCAT: frames lost from bus cycle %d; bus fault and group stop in loop cycle %ld "
+              "(%ld skipped periods in the run)\n",
+              2500 - 1, cycle, skipped);
+}
+
+}  // namespace
+}  // namespace motion::netns
