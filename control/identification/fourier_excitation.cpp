@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace motion::ident {
 
@@ -38,6 +40,26 @@ void FourierExcitation::make_rest_at_start() noexcept {
     a(j, last - 1) = -sum_a;
     b(j, last - 1) = -sum_lb / last;
   }
+}
+
+control::FourierSeries FourierExcitation::series() const {
+  if (dof() < 1 || dof() > control::kMaxJoints || harmonics() < 1 || harmonics() > control::kMaxHarmonics) {
+    throw std::invalid_argument("excitation: the cycle plays 1.." + std::to_string(control::kMaxJoints) + " joints and 1.." +
+                                std::to_string(control::kMaxHarmonics) + " harmonics");
+  }
+  control::FourierSeries s;
+  s.period_s = period_s;
+  s.dof = static_cast<std::uint8_t>(dof());
+  s.harmonics = static_cast<std::uint8_t>(harmonics());
+  for (Eigen::Index j = 0; j < dof(); ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    s.offset_rad[jj] = offset_rad[j];
+    for (int l = 0; l < harmonics(); ++l) {
+      s.a[jj][static_cast<std::size_t>(l)] = a(j, l);
+      s.b[jj][static_cast<std::size_t>(l)] = b(j, l);
+    }
+  }
+  return s;
 }
 
 }  // namespace motion::ident

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "control/trajectory/fourier_series.hpp"
 #include "control/types.hpp"
 
 namespace motion::ident {
@@ -26,6 +27,10 @@ struct FourierExcitation {
   /// Sets each joint's last harmonic so that q̇(0) = 0 and q̈(0) = 0: the excitation starts and
   /// ends every period at rest, where a move from standstill can join it.
   void make_rest_at_start() noexcept;
+
+  /// The same series as the fixed-capacity value the cycle plays (control::FourierSeries).
+  /// Throws std::invalid_argument above kMaxJoints joints or control::kMaxHarmonics harmonics.
+  control::FourierSeries series() const;
 };
 
 }  // namespace motion::ident

@@ -138,6 +138,7 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& event
     case GroupCommand::Type::kMove:
     case GroupCommand::Type::kTrajectory:
     case GroupCommand::Type::kCartesianMove:
+    case GroupCommand::Type::kExcitation:
       motion_command(c, events);
       break;
     case GroupCommand::Type::kSetGains:
@@ -182,6 +183,7 @@ void AxisGroup::motion_command(const GroupCommand& c, rt::EventSink& events) noe
       }
       break;
     }
+    case GroupCommand::Type::kExcitation: result = reference_.excitation(c, now_, status); break;
     default: return;
   }
   // A rejection says why: the group's state when the source is busy, −status when planning failed.

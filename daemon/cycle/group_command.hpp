@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 
+#include "control/trajectory/fourier_series.hpp"
 #include "control/trajectory/planned_motion.hpp"
 #include "drivers/process_image.hpp"
 #include "rt/capacities.hpp"
@@ -29,6 +30,9 @@ struct GroupCommand {
     /// arc), through the robot's IK every cycle, from rest at `checked_from_rad`: the joint
     /// position the command check walked the line from (the cycle refuses it from anywhere else).
     kCartesianMove,
+    /// A quintic move from rest (at least `duration_s`, within the move bounds below) to the
+    /// start of `excitation`, then `periods` periods of that series, sampled in closed form.
+    kExcitation,
   };
   /// Waypoints of one trajectory command: the path also passes the start.
   static constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -52,6 +56,10 @@ struct GroupCommand {
   std::uint8_t law_index = 0;  ///< set-law: index into the group's prepared laws
   std::array<double, 3> cartesian_target_m{};           ///< cartesian move: the tool point's goal
   std::array<double, rt::kMaxAxes> checked_from_rad{};  ///< cartesian move: where it was checked from
+  /// excitation: the series (at rest at its start, within the axes' limits: checked on the
+  /// non-RT side by control::check_series) and how many periods to play.
+  control::FourierSeries excitation;
+  std::uint32_t periods = 0;
 };
 
 static_assert(static_cast<std::size_t>(control::kMaxWaypoints) == GroupCommand::kMaxWaypoints + 1,

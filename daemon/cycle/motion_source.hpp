@@ -13,6 +13,7 @@ enum class MotionSource : std::uint8_t {
   kJog = 4,         ///< an operator's jog, with its deadman
   kStopRamp = 5,    ///< ramping to standstill with each axis's deceleration limit
   kCartesian = 6,   ///< a Cartesian path (the program's circle, an operator's line) through the IK
+  kExcitation = 7,  ///< an excitation command's Fourier series (its move to the start is a kMove)
 };
 
 /// Stable snake_case name, for logs.

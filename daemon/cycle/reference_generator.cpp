@@ -20,6 +20,7 @@ const char* motion_source_name(MotionSource source) noexcept {
     case MotionSource::kJog: return "jog";
     case MotionSource::kStopRamp: return "stop_ramp";
     case MotionSource::kCartesian: return "cartesian";
+    case MotionSource::kExcitation: return "excitation";
   }
   return "unknown";
 }
@@ -47,6 +48,8 @@ bool ReferenceGenerator::in_motion() const noexcept {
     case MotionSource::kTrajectory:
     case MotionSource::kCartesian:
     case MotionSource::kStopRamp: return true;
+    case MotionSource::kStopRamp:
+    case MotionSource::kExcitation: return true;
     case MotionSource::kProgram: return program_phase_ == ProgramPhase::kSegment;
     case MotionSource::kHold:
     case MotionSource::kJog: return false;
@@ -60,6 +63,7 @@ void ReferenceGenerator::follow(const control::JointState& measured) noexcept {
   reference_.acceleration.setZero();
   source_ = MotionSource::kHold;
   queued_.present = false;
+  series_pending_ = false;
 }
 
 void ReferenceGenerator::start_from(const control::JointState& measured) noexcept {
@@ -70,6 +74,7 @@ void ReferenceGenerator::start_from(const control::JointState& measured) noexcep
 void ReferenceGenerator::stop() noexcept {
   source_ = MotionSource::kStopRamp;
   queued_.present = false;
+  series_pending_ = false;
   program_phase_ = ProgramPhase::kDwell;
   dwell_end_ = 0;  // after the next enable the program goes on at once, to its next waypoint
   // A circle starts at its start: after a stop the program moves back there first.
@@ -78,6 +83,7 @@ void ReferenceGenerator::stop() noexcept {
 
 void ReferenceGenerator::hold_still() noexcept {
   source_ = MotionSource::kHold;
+  series_pending_ = false;
   rest();
 }
 
@@ -99,6 +105,7 @@ control::PlanStatus ReferenceGenerator::plan_move(rt::Nanos start, const std::ar
   if (s != control::PlanStatus::kOk) return s;
   segment_start_ = start;
   source_ = source;
+  series_pending_ = false;  // a motion planned now is not an excitation's move to its start
   if (source == MotionSource::kProgram) program_phase_ = ProgramPhase::kSegment;
   return s;
 }
@@ -140,6 +147,7 @@ CommandResult ReferenceGenerator::trajectory(const GroupCommand& c, rt::Nanos t_
   program_enabled_ = false;  // an operator's motion ends the demonstration program
   segment_start_ = t_k;
   source_ = MotionSource::kTrajectory;
+  series_pending_ = false;
   return CommandResult::kAccepted;
 }
 
@@ -208,6 +216,46 @@ void ReferenceGenerator::step_cartesian(rt::Nanos t_k, rt::EventSink& events) no
   } else if (program_enabled_ && params_.program.circle.enabled) {
     dwell(t_k);
   }
+CommandResult ReferenceGenerator::excitation(const GroupCommand& c, rt::Nanos t_k, control::PlanStatus& status) noexcept {
+  // Like a trajectory: from rest on the current reference, so not while a motion or a jog runs.
+  if (source_ == MotionSource::kJog || in_motion()) return CommandResult::kBusy;
+  const control::FourierSeries& s = c.excitation;
+  if (!s.valid() || s.dof != params_.dof || !s.at_rest_at_start() || c.periods == 0) {
+    status = control::PlanStatus::kInvalidInput;
+    return CommandResult::kPlanFailed;
+  }
+  // The move ends at rest on q(0), where the series starts at rest: position, velocity and
+  // acceleration are continuous at the join (the jerk is not: neither limit speaks of it).
+  control::JointReference start;
+  s.sample(0.0, start);
+  std::array<double, rt::kMaxAxes> target{};
+  for (Eigen::Index i = 0; i < params_.dof; ++i) {
+    const AxisLimits& l = params_.limits[static_cast<std::size_t>(i)];
+    // A start the move would clamp is one the series does not begin from.
+    if (!(start.position[i] >= l.position_min_rad && start.position[i] <= l.position_max_rad)) {
+      status = control::PlanStatus::kInvalidInput;
+      return CommandResult::kPlanFailed;
+    }
+    target[static_cast<std::size_t>(i)] = start.position[i];
+  }
+  const control::JointLimits limits =
+      control::bounded(axis_limits_, c.velocity_limit_rad_s, c.acceleration_limit_rad_s2, c.jerk_limit_rad_s3);
+  status = plan_move(t_k, target, c.duration_s, control::MotionShape::kQuintic, limits, MotionSource::kMove);
+  if (status != control::PlanStatus::kOk) return CommandResult::kPlanFailed;
+  program_enabled_ = false;  // an operator's motion ends the demonstration program
+  series_ = s;
+  series_periods_ = c.periods;
+  series_pending_ = true;
+  return CommandResult::kAccepted;
+}
+
+void ReferenceGenerator::step_excitation(rt::Nanos t_k, rt::EventSink& events) noexcept {
+  const double t = rt::to_seconds(t_k - series_start_);
+  if (t >= series_.period_s * series_periods_) {
+    finish_motion(t_k, events);  // on the move's goal, q(0), at rest: where the last period ends
+    return;
+  }
+  series_.sample(t, reference_);
 }
 
 void ReferenceGenerator::finish_motion(rt::Nanos t_k, rt::EventSink& events) noexcept {
@@ -322,6 +370,17 @@ StepResult ReferenceGenerator::step(const rt::CycleTiming& timing, rt::EventSink
       return result;
     default:
       break;
+  }
+  if (source_ == MotionSource::kExcitation) {
+    step_excitation(t_k, events);
+    if (source_ == MotionSource::kExcitation) return result;
+  } else if (in_motion() && rt::to_seconds(t_k - segment_start_) >= motion_.duration() && series_pending_) {
+    // The move to the series' start is over: the series runs from the instant it ended.
+    series_pending_ = false;
+    series_start_ = segment_start_ + rt::from_seconds(motion_.duration());
+    source_ = MotionSource::kExcitation;
+    step_excitation(t_k, events);
+    return result;
   }
   if (in_motion()) {
     if (rt::to_seconds(t_k - segment_start_) >= motion_.duration()) finish_motion(t_k, events);

@@ -63,6 +63,11 @@ class ReferenceGenerator {
 
   /// The group's Cartesian source (its robot's kinematics), null without. Set-up only.
   void set_cartesian(CartesianPath* path) noexcept { cartesian_ = path; }
+  /// From rest: a quintic move (source kMove) to the series' start, then its periods in closed
+  /// form (source kExcitation), then at rest at the start again (motion done). The series must
+  /// be valid, of the group's size and at rest at its start (kInvalidInput otherwise); its
+  /// limits were checked on the non-RT side (control::check_series). RT-safe.
+  CommandResult excitation(const GroupCommand& command, rt::Nanos t_k, control::PlanStatus& status) noexcept;
 
   /// Advances the reference to t_k. RT-safe.
   StepResult step(const rt::CycleTiming& timing, rt::EventSink& events) noexcept;
@@ -80,6 +85,7 @@ class ReferenceGenerator {
   void step_cartesian(rt::Nanos t_k, rt::EventSink& events) noexcept;
   void dwell(rt::Nanos t_k) noexcept;
   bool ramp_to_standstill(double dt_s) noexcept;
+  void step_excitation(rt::Nanos t_k, rt::EventSink& events) noexcept;
   void rest() noexcept;
 
   const GroupParams& params_;
@@ -106,6 +112,11 @@ class ReferenceGenerator {
   CartesianPath* cartesian_ = nullptr;
   control::JointReference cartesian_reference_;  ///< a path's sample, taken only when it succeeds
   std::size_t circle_runs_ = 0;
+  /// The excitation command's series; `series_pending_` while the move to its start runs.
+  control::FourierSeries series_;
+  std::uint32_t series_periods_ = 0;
+  bool series_pending_ = false;
+  rt::Nanos series_start_ = 0;
 
   bool jog_expired_ = false;
   rt::Nanos jog_deadline_ = 0;

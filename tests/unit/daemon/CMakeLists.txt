@@ -19,3 +19,8 @@ add_test(NAME cycle_includes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycle_includes_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
           ${EIGEN3_INCLUDE_DIR})
 set_tests_properties(cycle_includes PROPERTIES LABELS unit TIMEOUT 120)
+
+# The excitation command's Fourier series, played by the reference generator (and its allocation trap).
+motion_test(excitation_source_test LABELS unit
+  SOURCES excitation_source_test.cpp
+  LIBS motion_cycle motion_alloc_trap)
