@@ -115,7 +115,18 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   gains.gains = {200.0, 2000.0, 7.0, 0.0};
   GroupCommand to_ctc = command(GroupCommand::Type::kSetLaw, 11);
   to_ctc.law_index = 1;
-  constexpr std::uint64_t kEnd = 9500;
+  // An excitation: q̇ = 0.05 (cos ωt − cos 2ωt) on both axes, at rest at its start, one period of 1 s.
+  GroupCommand excitation = command(GroupCommand::Type::kExcitation, 15);
+  excitation.excitation.period_s = 1.0;
+  excitation.excitation.dof = 2;
+  excitation.excitation.harmonics = 2;
+  for (std::size_t j = 0; j < 2; ++j) {
+    excitation.excitation.a[j][0] = 0.05;
+    excitation.excitation.a[j][1] = -0.05;
+  }
+  excitation.periods = 1;
+  excitation.duration_s = 0.5;
+  constexpr std::uint64_t kEnd = 11200;
 
   auto cycle = daemon::build_motion_cycle(cfg);
   cycle->activate();
@@ -133,7 +144,8 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
                  {6800, to_ctc},
                  {6900, command(GroupCommand::Type::kEnable, 12)},
                  {7300, move_to(13, control::MotionShape::kQuintic, 0.0)},
-                 {8600, command(GroupCommand::Type::kDisable, 14)}};
+                 {8600, excitation},
+                 {10300, command(GroupCommand::Type::kDisable, 14)}};
   task.last_cycle = kEnd;
   // What the task keeps is reserved up front: the only heap use the trap may see is the cycle's.
   task.samples.reserve(kEnd + 100);
@@ -156,8 +168,8 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   };
   for (const auto& e : task.events) EXPECT_NE(e.code, rt::EventCode::kCommandRejected) << "cycle " << e.cycle;
   EXPECT_EQ(state_at(290), GroupState::kEnabled);
-  // Three moves, the trajectory and the move under computed torque each reach their end.
-  EXPECT_EQ(count(rt::EventCode::kMotionDone), 5);
+  // Three moves, the trajectory, the move under computed torque and the excitation each reach their end.
+  EXPECT_EQ(count(rt::EventCode::kMotionDone), 6);
   EXPECT_NEAR(task.samples.at(1490).reference_rad[0], 0.3, 1e-9);
   EXPECT_NEAR(task.samples.at(2690).reference_rad[0], 0.0, 1e-9);
   EXPECT_NEAR(task.samples.at(3890).reference_rad[0], 0.2, 1e-9);
@@ -175,6 +187,8 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   EXPECT_EQ(task.samples.at(6890).law, 1);
   EXPECT_EQ(state_at(7290), GroupState::kEnabled);
   EXPECT_NEAR(task.samples.at(8590).position_rad[0], 0.0, 5e-3);
+  EXPECT_EQ(task.samples.at(8600 + 500 + 300).source, daemon::MotionSource::kExcitation);
+  EXPECT_EQ(task.samples.at(10290).source, daemon::MotionSource::kHold);
   EXPECT_EQ(state_at(kEnd - 10), GroupState::kDisabled);
 }
 
