@@ -47,7 +47,6 @@ bool ReferenceGenerator::in_motion() const noexcept {
     case MotionSource::kMove:
     case MotionSource::kTrajectory:
     case MotionSource::kCartesian:
-    case MotionSource::kStopRamp: return true;
     case MotionSource::kStopRamp:
     case MotionSource::kExcitation: return true;
     case MotionSource::kProgram: return program_phase_ == ProgramPhase::kSegment;
@@ -216,6 +215,8 @@ void ReferenceGenerator::step_cartesian(rt::Nanos t_k, rt::EventSink& events) no
   } else if (program_enabled_ && params_.program.circle.enabled) {
     dwell(t_k);
   }
+}
+
 CommandResult ReferenceGenerator::excitation(const GroupCommand& c, rt::Nanos t_k, control::PlanStatus& status) noexcept {
   // Like a trajectory: from rest on the current reference, so not while a motion or a jog runs.
   if (source_ == MotionSource::kJog || in_motion()) return CommandResult::kBusy;
