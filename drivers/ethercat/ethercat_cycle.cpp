@@ -308,7 +308,9 @@ BusStatus EthercatBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& ev
     fault = fault || drive_fault;
   }
   if (fault) return BusStatus::kFault;
-  return degraded || !fresh_ ? BusStatus::kDegraded : BusStatus::kOk;
+  // Inputs flow from SAFE-OP on, but outputs only act in OP: until then the bus is not ready
+  // (the daemon's READY counts kOk cycles only).
+  return degraded || !fresh_ || phase_ != StartupPhase::kOperational ? BusStatus::kDegraded : BusStatus::kOk;
 }
 
 BusStatus EthercatBus::transmit(rt::Nanos t_k, const ProcessImage& image, EventSink& /*events*/) noexcept {

@@ -39,8 +39,15 @@ TEST(EthercatBus, BringUpWritesTheConfiguredMappingAndReachesOp) {
     EXPECT_EQ(r.bus->sdo_read(i, 0x1C32, 1), 2u) << "DC SYNC0 synchronous";
     EXPECT_EQ(r.bus->sdo_read(i, 0x6060, 0), 10u);
   }
-  const long cycles = r.run_to_op();
-  ASSERT_GE(cycles, 0) << startup_phase_name(r.bus->phase());
+  // Before OP the cycle exchanges frames but the bus is not yet ready: never kOk.
+  bool ok_before_op = false;
+  long cycles = 0;
+  for (; cycles < 2000 && !r.bus->operational() && r.bus->phase() != StartupPhase::kFailed; ++cycles) {
+    r.cycle();
+    ok_before_op = ok_before_op || (r.status == BusStatus::kOk && !r.bus->operational());
+  }
+  EXPECT_FALSE(ok_before_op);
+  ASSERT_TRUE(r.bus->operational()) << startup_phase_name(r.bus->phase());
   // SYNC0 lead (20 ms) + the lock's dc_lock_cycles + a few frames' round trips of ESM requests.
   const long lead = r.params.sync0_lead_ns / r.params.period_ns;
   EXPECT_LE(cycles, lead + static_cast<long>(r.params.dc_lock_cycles) + 10);
