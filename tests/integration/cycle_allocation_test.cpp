@@ -24,6 +24,16 @@
 namespace motion {
 namespace {
 
+/// Runs `task` on the simulated clock at `cfg`'s period until it stops, under the allocation
+/// trap; returns the heap allocations seen.
+std::uint64_t trapped_run(const config::Config& cfg, rt::CycleTask& task) {
+  rt::SimClock clock;
+  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+  test::AllocTrapScope trap;
+  loop.run();
+  return test::alloc_trap_count();
+}
+
 constexpr std::uint64_t kCycles = (MOTION_ASAN || MOTION_TSAN) ? 100'000 : 1'000'000;
 
 TEST(CycleAllocation, LongRunWithoutHeapUse) {
@@ -150,16 +160,8 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   // What the task keeps is reserved up front: the only heap use the trap may see is the cycle's.
   task.samples.reserve(kEnd + 100);
   task.events.reserve(1000);
-  rt::SimClock clock;
-  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
-  std::uint64_t allocations = 0;
-  {
-    test::AllocTrapScope trap;
-    loop.run();
-    allocations = test::alloc_trap_count();
-  }
+  EXPECT_EQ(trapped_run(cfg, task), 0u);
   cycle->deactivate();
-  EXPECT_EQ(allocations, 0u);
   ASSERT_GE(task.samples.size(), kEnd);
 
   auto state_at = [&](std::uint64_t k) { return task.samples.at(k).state; };
@@ -235,16 +237,8 @@ TEST(CycleAllocation, DeltaCircleAndCartesianLineWithoutHeapUse) {
     task.last_cycle = 9000;  // the approach, the dwell and most of a revolution
     task.samples.reserve(task.last_cycle + 100);
     task.events.reserve(1000);
-    rt::SimClock clock;
-    rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
-    std::uint64_t allocations = 0;
-    {
-      test::AllocTrapScope trap;
-      loop.run();
-      allocations = test::alloc_trap_count();
-    }
+    EXPECT_EQ(trapped_run(cfg, task), 0u);
     cycle->deactivate();
-    EXPECT_EQ(allocations, 0u);
     ASSERT_GE(task.samples.size(), task.last_cycle);
     const auto on_circle = std::count_if(task.samples.begin(), task.samples.end(),
                                          [](const auto& s) { return s.source == daemon::MotionSource::kCartesian; });
@@ -260,16 +254,8 @@ TEST(CycleAllocation, DeltaCircleAndCartesianLineWithoutHeapUse) {
     CartesianLineTask task(*cycle);
     task.samples.reserve(task.last_cycle + 100);
     task.events.reserve(1000);
-    rt::SimClock clock;
-    rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
-    std::uint64_t allocations = 0;
-    {
-      test::AllocTrapScope trap;
-      loop.run();
-      allocations = test::alloc_trap_count();
-    }
+    EXPECT_EQ(trapped_run(cfg, task), 0u);
     cycle->deactivate();
-    EXPECT_EQ(allocations, 0u);
     ASSERT_GE(task.samples.size(), task.last_cycle);
     for (const auto& e : task.events) EXPECT_NE(e.code, rt::EventCode::kCommandRejected) << "cycle " << e.cycle << " why " << e.limit;
     EXPECT_EQ(task.samples.at(task.line_at + 10).source, daemon::MotionSource::kCartesian);

@@ -7,6 +7,7 @@
 #include "config/loader.hpp"
 #include "daemon/assembly/buses/canopen_bus_factory.hpp"
 #include "daemon/assembly/config_checks.hpp"
+#include "tests/unit/daemon/config_check_errors.hpp"
 #include "drivers/canopen/bus_load.hpp"
 #include "drivers/canopen/canopen_bus.hpp"
 #include "tests/unit/config/config_test_support.hpp"
@@ -21,14 +22,7 @@ using config::test::replace_once;
 
 std::string example() { return read_text(MOTION_CONFIG_SOURCE_DIR "/examples/can/three_drives.yaml"); }
 
-std::vector<config::ConfigError> errors_of(const std::string& yaml) {
-  try {
-    (void)config::load_string(yaml, "t.yaml", config_checks());
-  } catch (const config::ConfigException& e) {
-    return e.errors();
-  }
-  return {};
-}
+std::vector<config::ConfigError> errors_of(const std::string& yaml) { return test::config_errors(yaml); }
 
 constexpr const char* kZ = "can: {node_id: 3, mode: csp, rated_torque_mnm: 1000, heartbeat_producer_ms: 20, heartbeat_consumer_ms: 100";
 

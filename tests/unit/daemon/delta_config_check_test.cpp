@@ -7,6 +7,7 @@
 
 #include "config/loader.hpp"
 #include "daemon/assembly/config_checks.hpp"
+#include "tests/unit/daemon/config_check_errors.hpp"
 #include "tests/unit/config/config_test_support.hpp"
 
 namespace motion::daemon {
@@ -23,14 +24,7 @@ const std::string kName = MOTION_CONFIG_SOURCE_DIR "/examples/t.yaml";
 std::string example() { return read_text(MOTION_CONFIG_SOURCE_DIR "/examples/delta_circle.yaml"); }
 std::string robot_text(const std::string& file) { return read_text(MOTION_CONFIG_SOURCE_DIR "/robots/" + file); }
 
-std::vector<config::ConfigError> errors_of(const std::string& yaml) {
-  try {
-    (void)config::load_string(yaml, kName, config_checks());
-  } catch (const config::ConfigException& e) {
-    return e.errors();
-  }
-  return {};
-}
+std::vector<config::ConfigError> errors_of(const std::string& yaml) { return test::config_errors(yaml, kName); }
 
 std::string place(const config::test::Place& p) { return std::to_string(p.line) + ":" + std::to_string(p.column); }
 

@@ -7,6 +7,7 @@
 #include "config/loader.hpp"
 #include "daemon/assembly/buses/ethercat_bus_factory.hpp"
 #include "daemon/assembly/config_checks.hpp"
+#include "tests/unit/daemon/config_check_errors.hpp"
 #include "tests/unit/config/config_test_support.hpp"
 
 namespace motion::daemon {
@@ -18,14 +19,7 @@ using config::test::replace_once;
 
 std::string example() { return read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ethercat/two_drives.yaml"); }
 
-std::vector<config::ConfigError> errors_of(const std::string& yaml) {
-  try {
-    (void)config::load_string(yaml, "t.yaml", config_checks());
-  } catch (const config::ConfigException& e) {
-    return e.errors();
-  }
-  return {};
-}
+std::vector<config::ConfigError> errors_of(const std::string& yaml) { return test::config_errors(yaml); }
 
 constexpr const char* kA1 = "ethercat: {position: 1, vendor_id: 0x00000C0D, product_code: 0x00000402, mode: cst}";
 
