@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "drivers/cia402/drive_model.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "drivers/ethercat/al_state.hpp"
 #include "drivers/ethercat/registers.hpp"
@@ -145,25 +146,34 @@ void pdo_exchange(EcatNetns& t, rt::Nanos period, std::uint64_t cycles) {
   // one to sample); A·ω·3T bounds the lag, the drive's own loop adds little at 1 Hz.
   // Only windows where every frame came back on time and no cycle was skipped: a lost frame's target never
   // reaches the drive, and that is the fault rows' business, not the tracking's.
+  // After a missed target the drive's own position loop needs its settling time to catch up
+  // (simulated drive: Kp 360 N m/rad, Kd 3.8 N m s/rad on 0.01 kg m², so ωn = 190 rad/s, ζ = 1,
+  // settled to 2 % in 4/(ζωn) = 21 ms): cycles that close after one are left out too.
+  const drivers::cia402::DrivePlantParams drive;
+  const double wn = std::sqrt(drive.position_kp / drive.inertia_kgm2);
+  const double zeta = drive.position_kd / (2.0 * std::sqrt(drive.position_kp * drive.inertia_kgm2));
+  const auto settle = static_cast<std::size_t>(std::ceil(4.0 / (zeta * wn) / rt::to_seconds(period)));
   double worst = 0.0;
-  std::size_t used = 0, skipped = 0;
+  std::size_t used = 0, skipped = 0, last_miss = 0;
   const double lag = 0.3 * 2.0 * M_PI * 1.0 * 3.0 * rt::to_seconds(period);
   for (std::size_t k = static_cast<std::size_t>(on) + 200; k + 4 < m.cycles_run(); ++k) {
     bool clean = true;
     // A cycle that woke more than T/2 late sends its frame after the next SYNC0: its target acts
     // a cycle later than the bound assumes.
     for (std::size_t j = k - 2; j <= k + 3; ++j) {
-      clean = clean && rec[j].fresh && rec[j + 1].t_k - rec[j].t_k == period && rec[j].wake_late < period / 2;
+      const bool ok = rec[j].fresh && rec[j + 1].t_k - rec[j].t_k == period && rec[j].wake_late < period / 2;
+      if (!ok) last_miss = std::max(last_miss, j);
+      clean = clean && ok;
     }
-    if (!clean) {
+    if (!clean || (last_miss != 0 && k < last_miss + settle)) {
       ++skipped;
       continue;
     }
     ++used;
     for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(rec[k + 2].q[i] - rec[k].ref[i]));
   }
-  std::printf("[ diag ] CSP worst |q(k+2) - ref(k)| %.5f rad (lag bound %.5f + drive loop) over %zu cycles; %zu near a lost frame or a skipped cycle left out\n",
-              worst, lag, used, skipped);
+  std::printf("[ diag ] CSP worst |q(k+2) - ref(k)| %.5f rad (lag bound %.5f + drive loop) over %zu cycles; %zu near a lost frame or a skipped cycle (or within the drive's %zu-cycle settling after one) left out\n",
+              worst, lag, used, skipped, settle);
   EXPECT_GT(used, 200u) << "too few cycles with every frame back to judge tracking";
   if (skipped > m.cycles_run() / 10) std::printf("[ load ] %zu of %zu cycles near lost frames: the machine was loaded\n", skipped, m.cycles_run());
   EXPECT_LT(worst, lag + 0.01);

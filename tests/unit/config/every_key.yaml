@@ -41,6 +41,15 @@ axes:
       abort_connection_option: 1
       rpdos: [[[24640, 1], [24698, 1]]]
       tpdos: [[[24641, 1], [24676, 1]], [[24684, 1], [24695, 1]]]
+    ethercat:
+      position: 0
+      vendor_id: 0x00000C0D
+      product_code: 0x00000402
+      mode: cst
+      gear_ratio: 3.0
+      rated_torque_mnm: 1500
+      rx_objects: [[24640, 1], [24688, 1]]
+      tx_objects: [[24641, 1], [24676, 1]]
     friction:
       coulomb_nm: 1.5
       static_nm: 1.75
@@ -70,6 +79,8 @@ axes:
       abort_connection_option: 2
       rpdos: [[[24640, 1], [24831, 1]]]
       tpdos: [[[24641, 1], [24676, 1]]]
+    ethercat: {position: 1, vendor_id: 7, product_code: 9, mode: csv, gear_ratio: 0.5, rated_torque_mnm: 800,
+               rx_objects: [[24640, 1], [24831, 1]], tx_objects: [[24641, 1], [24684, 1]]}
     friction: {coulomb_nm: 0.25, static_nm: 0.5, stribeck_velocity_rad_s: 0.2, viscous_nm_s: 0.05}
 buses:
   - name: leg_bus
@@ -86,6 +97,10 @@ buses:
     boot_timeout_ms: 2000
     stale_after_cycles: 5
     frame_error_limit: 7
+    sync0_shift_us: 50
+    lost_frame_limit: 4
+    wkc_error_limit: 5
+    watchdog_ms: 50
     axes: [hip, knee]
 groups:
   - name: leg

@@ -203,6 +203,11 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
         for (std::size_t o = 0; o < (*from)[j].size(); ++o) (*to)[j][o].resize((*from)[j][o].size());
       }
     }
+    for (auto [from, to] : {std::pair{&c.axes[i].ethercat.rx_objects, &shape.axes[i].ethercat.rx_objects},
+                            std::pair{&c.axes[i].ethercat.tx_objects, &shape.axes[i].ethercat.tx_objects}}) {
+      to->resize(from->size());
+      for (std::size_t j = 0; j < from->size(); ++j) (*to)[j].resize((*from)[j].size());
+    }
   }
   shape.buses.resize(c.buses.size());
   for (std::size_t i = 0; i < c.buses.size(); ++i)
