@@ -43,8 +43,8 @@ axes:
       tpdos: [[[24641, 1], [24676, 1]], [[24684, 1], [24695, 1]]]
     ethercat:
       position: 0
-      vendor_id: 0x00000C0D
-      product_code: 0x00000402
+      vendor_id: 3085
+      product_code: 1026
       mode: cst
       gear_ratio: 3.0
       rated_torque_mnm: 1500
