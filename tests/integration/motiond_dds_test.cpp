@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/loader.hpp"
+#include "rt/sanitizer.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace {
@@ -185,6 +186,13 @@ class MotiondDeltaDds : public MotiondDds {
     std::string text = buffer.str();
     replace(text, "robot: ../robots/delta3.yaml", "robot: " + std::string(MOTION_EXAMPLES_DIR) + "/../robots/delta3.yaml");
     replace(text, "program:\n  group: delta", "program:\n  enabled: false\n  group: delta");
+    if (MOTION_ASAN || MOTION_TSAN) {
+      // Sanitized at -O1, ten RK4 steps of the delta's rigid model take about 3 ms a cycle (one
+      // step 0.3 ms): one step in a 2 ms period keeps the real-time loop on time. The commands
+      // and their checks, this test's subject, do not depend on either.
+      replace(text, "substeps: 10", "substeps: 1");
+      text += "rt:\n  period_us: 2000\n";
+    }
     text += "dds:\n  domain_id: " + domain_ + "\n";
     config_path_ = temp_path("delta.yaml");
     std::ofstream(config_path_) << text;
@@ -206,7 +214,8 @@ TEST_F(MotiondDeltaDds, CartesianMovesAreCheckedBeforeAnythingMovesAndTheStateCa
   EXPECT_EQ(disabled.exit_code, 1) << disabled.output;
   EXPECT_NE(disabled.output.find("enable first"), std::string::npos) << disabled.output;
 
-  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  const auto enable = ctl({"enable"});
+  ASSERT_EQ(enable.exit_code, 0) << enable.output;
   ASSERT_TRUE(wait_for_state("enabled"));
   const auto before = tcp();
   // Straight down to 2 m below the base: the arms reach their joint limits on the way (before
