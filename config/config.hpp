@@ -161,7 +161,11 @@ struct GroupConfig {
   std::vector<std::string> axes;
   LawKind law = LawKind::kPid;        ///< pid, ctc, robust_ctc, adaptive_ctc
   double velocity_filter_hz = 150.0;  ///< cut-off of the filtered-difference velocity estimate
-  bool friction_feedforward = false;  ///< add the axes' friction model at the reference velocity
+  bool friction_feedforward = false;  ///< add the friction model at the reference velocity (the model file's, else the axes')
+  /// The robot file the group's model-based laws and kinematics read (relative to the config),
+  /// apart from the plant's: empty = the bus's robot. Of the bus plant's kind; its joints must
+  /// match the plant's (motiond's check).
+  std::string model;
   PidConfig pid;
   CtcConfig ctc;
   RobustCtcConfig robust_ctc;

@@ -165,6 +165,7 @@ std::string canonical_text(const Config& c) {
       k.put(q + "kaw", g.pid.gains[j].kaw);
     }
     k.put(p + "friction_feedforward", g.friction_feedforward);
+    k.put_string(p + "model", g.model);
     k.put(p + "ctc.gains.size", static_cast<std::int64_t>(g.ctc.gains.size()));
     for (std::size_t j = 0; j < g.ctc.gains.size(); ++j) {
       const std::string q = at(p + "ctc.gains", j) + ".";

@@ -235,6 +235,7 @@ void read_group(MapReader& m, GroupConfig& g) {
   read_choice(m, "law", Need::kOptional, g.law);
   m.optional("velocity_filter_hz", g.velocity_filter_hz, positive());
   m.optional("friction_feedforward", g.friction_feedforward);
+  m.read("model", Need::kOptional, g.model, non_empty());
   const auto need = [&g](LawKind law) { return g.law == law ? Need::kRequired : Need::kOptional; };
   m.map("pid", need(LawKind::kPid), [&g](MapReader& pid) { read_pid(pid, g.pid); });
   m.map("ctc", need(LawKind::kCtc), [&g](MapReader& c) { read_ctc(c, g.ctc); });

@@ -1,5 +1,7 @@
 # A UR5-like 6-axis arm, its dynamics from ../robots/ur5.urdf (RNEA), simulated on one bus and
-# controlled by computed torque on the same model with friction feedforward.
+# controlled by computed torque with friction feedforward. The laws' model is the plant's own
+# file (no group `model:`), and the feedforward the axes' friction: the law knows the machine
+# exactly. tests/integration/model_mismatch_test.cpp runs it against a heavier arm instead.
 clock: real
 axes:
   - name: shoulder_pan

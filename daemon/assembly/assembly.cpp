@@ -6,6 +6,7 @@
 
 #include "daemon/assembly/bus_factory.hpp"
 #include "daemon/assembly/group_factory.hpp"
+#include "daemon/assembly/group_model.hpp"
 
 namespace motion::daemon {
 

@@ -2,12 +2,13 @@
 
 #include "daemon/assembly/buses/canopen_bus_factory.hpp"
 #include "daemon/assembly/buses/ethercat_bus_factory.hpp"
+#include "daemon/assembly/group_model.hpp"
 #include "daemon/assembly/robot_checks.hpp"
 
 namespace motion::daemon {
 
 std::vector<config::ExtraCheck> config_checks() {
-  return {check_canopen_buses, check_ethercat_buses, check_robot_files, check_program_circle};
+  return {check_canopen_buses, check_ethercat_buses, check_robot_files, check_group_models, check_program_circle};
 }
 
 }  // namespace motion::daemon

@@ -3,32 +3,15 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "control/models/independent_axes.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/buses/canopen_bus_factory.hpp"
+#include "daemon/assembly/group_model.hpp"
 #include "daemon/assembly/kinematics_factory.hpp"
 #include "daemon/assembly/law_factory.hpp"
 #include "daemon/assembly/plant_factory.hpp"
 #include "daemon/cycle/cartesian_path.hpp"
 
 namespace motion::daemon {
-
-std::unique_ptr<control::DynamicsModel> group_model(const config::Config& c, const config::GroupConfig& g) {
-  for (const auto& b : c.buses) {
-    if (std::find(b.axes.begin(), b.axes.end(), g.axes.front()) == b.axes.end()) continue;
-    if (b.backend == config::BackendKind::kSim || config::plant_has_robot(b.plant)) {
-      return b.axes == g.axes ? make_model(c, b) : nullptr;
-    }
-    std::vector<double> inertia;
-    for (const auto& name : g.axes) {
-      const config::AxisConfig& a = find_axis(c, name);
-      if (a.inertia_kgm2 <= 0.0) return nullptr;
-      inertia.push_back(a.inertia_kgm2);
-    }
-    return std::make_unique<control::IndependentAxes>(inertia);
-  }
-  return nullptr;
-}
 
 namespace {
 

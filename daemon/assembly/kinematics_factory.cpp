@@ -5,22 +5,19 @@
 #include "control/kinematics/delta3_kinematics.hpp"
 #include "control/kinematics/serial_kinematics.hpp"
 #include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/group_model.hpp"
 #include "daemon/assembly/plant_factory.hpp"
 
 namespace motion::daemon {
 namespace {
 
-/// The bus that holds exactly the group's axes and names a robot; null if none.
-const config::BusConfig* robot_bus(const config::Config& c, const config::GroupConfig& g) {
-  for (const auto& b : c.buses) {
-    if (b.axes == g.axes && config::plant_has_robot(b.plant)) return &b;
-  }
-  return nullptr;
+std::string owner_of(const config::GroupConfig& g, const config::BusConfig& b) {
+  return g.model.empty() ? "bus '" + b.name + "': robot" : "group '" + g.name + "': model";
 }
 
 std::unique_ptr<control::Kinematics> chain_kinematics(const config::Config& c, const config::GroupConfig& g,
-                                                      const config::BusConfig& b) {
-  const control::ChainModel chain = load_robot(c, b);
+                                                      const config::BusConfig& b, const std::string& file) {
+  const control::ChainModel chain = load_chain_file(c, file, owner_of(g, b));
   control::SerialKinematicsConfig k;
   k.task_dim = 3;
   const auto n = static_cast<Eigen::Index>(g.axes.size());
@@ -34,28 +31,26 @@ std::unique_ptr<control::Kinematics> chain_kinematics(const config::Config& c, c
   try {
     return std::make_unique<control::SerialKinematics>(chain, k);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error("bus '" + b.name + "': robot '" + b.robot + "': kinematics: " + e.what());
+    throw std::runtime_error(owner_of(g, b) + " '" + file + "': kinematics: " + e.what());
   }
 }
 
 }  // namespace
 
 std::unique_ptr<control::Kinematics> group_kinematics(const config::Config& c, const config::GroupConfig& g) {
-  const config::BusConfig* b = robot_bus(c, g);
-  if (b == nullptr) return nullptr;
-  switch (b->plant) {
-    case config::PlantKind::kDelta3: return std::make_unique<control::Delta3Kinematics>(load_delta3(c, *b).geometry);
-    case config::PlantKind::kChain: return chain_kinematics(c, g, *b);
-    case config::PlantKind::kRigid2Link:
-    case config::PlantKind::kFlexible2Link: break;
+  const config::BusConfig* b = group_bus(c, g);
+  const std::string file = model_file(c, g);
+  if (b == nullptr || file.empty()) return nullptr;
+  if (b->plant == config::PlantKind::kDelta3) {
+    return std::make_unique<control::Delta3Kinematics>(load_delta3_file(c, file, owner_of(g, *b)).geometry);
   }
-  return nullptr;
+  return chain_kinematics(c, g, *b, file);
 }
 
 std::string no_kinematics_reason(const config::Config& c, const config::GroupConfig& g) {
-  if (robot_bus(c, g) != nullptr) return {};
-  return "group '" + g.name + "' has no kinematics: only a group whose axes are one bus's with a robot file "
-         "(plant: delta3 or chain), in order, has a tool point";
+  if (group_bus(c, g) != nullptr && !model_file(c, g).empty()) return {};
+  return "group '" + g.name + "' has no kinematics: only a group whose axes are one bus's, in order, with a robot "
+         "file (the bus's plant: delta3 or chain, or the group's model) has a tool point";
 }
 
 }  // namespace motion::daemon

@@ -7,12 +7,13 @@
 
 namespace motion::daemon {
 
-/// The kinematics of a group's robot, when its axes are exactly the axes of a bus with a robot
-/// file, in order: `plant: delta3` gives the delta-3's closed form (control/kinematics/
-/// delta3_kinematics.hpp), `plant: chain` the chain's tool point (its last link's frame) as a
+/// The kinematics of a group's robot, from the robot file its laws read (group_model.hpp's
+/// model_file: the group's `model:`, else its bus's robot), when its axes are exactly one
+/// bus's axes, in order: `plant: delta3` gives the delta-3's closed form (control/kinematics/
+/// delta3_kinematics.hpp), any other bus a serial chain file's tool point (its last link's frame) as a
 /// position task solved by damped least squares within the axes' position limits. Null for every
 /// other group (the closed-form 2-link plants name no robot). Each call builds a new instance,
-/// one per thread that uses it. Set-up only; throws std::runtime_error naming the bus.
+/// one per thread that uses it. Set-up only; throws std::runtime_error naming the file.
 std::unique_ptr<control::Kinematics> group_kinematics(const config::Config& config, const config::GroupConfig& group);
 
 /// Why a group has no kinematics, for replies; empty when it has.

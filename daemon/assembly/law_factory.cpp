@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "daemon/assembly/assembly.hpp"
+#include "daemon/assembly/group_model.hpp"
 
 namespace motion::daemon {
 
@@ -15,6 +16,11 @@ LawInputs law_inputs(const config::Config& c, const config::GroupConfig& g) {
     in.torque_limit_nm[static_cast<Eigen::Index>(i)] = a.torque_limit_nm;
     in.friction.friction.joint[i] = {a.friction.coulomb_nm, a.friction.static_nm, a.friction.stribeck_velocity_rad_s,
                                      a.friction.viscous_nm_s, 0.01};
+  }
+  // A group with its own model file feeds forward the friction that file states, not the
+  // axes' (which is the simulated plant's truth).
+  if (g.friction_feedforward) {
+    if (auto f = model_friction(c, g)) in.friction.friction = *f;
   }
   return in;
 }

@@ -38,6 +38,10 @@ control::ChainModel load_robot(const config::Config& config, const config::BusCo
 /// The robot file a `plant: delta3` bus names (`kind: delta3`); a URDF or a file of another
 /// kind is refused, the robot file's own line and column in the message.
 control::Delta3Robot load_delta3(const config::Config& config, const config::BusConfig& bus);
+/// The same from any robot file as written in the config; `owner` starts the message
+/// ("group 'arm': model").
+control::ChainModel load_chain_file(const config::Config& config, const std::string& file, const std::string& owner);
+control::Delta3Robot load_delta3_file(const config::Config& config, const std::string& file, const std::string& owner);
 /// A robot file's path as written in the config, relative to the config file's folder.
 std::string resolve_robot_path(const config::Config& config, const std::string& robot);
 

@@ -10,9 +10,10 @@ target_compile_definitions(motiond_cli_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:
 add_dependencies(motiond_cli_test motiond)
 
 motion_test(example_configs_test LABELS integration
-  SOURCES example_configs_test.cpp
+  SOURCES example_configs_test.cpp model_mismatch_test.cpp
   LIBS motion_daemon)
-target_compile_definitions(example_configs_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
+target_compile_definitions(example_configs_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples"
+  MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config")
 
 motion_test(jog_deadline_test LABELS integration
   SOURCES jog_deadline_test.cpp

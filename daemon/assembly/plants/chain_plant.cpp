@@ -15,14 +15,18 @@ std::string resolve_robot_path(const config::Config& config, const std::string& 
   return (std::filesystem::path(config.source).parent_path() / p).string();
 }
 
-control::ChainModel load_robot(const config::Config& config, const config::BusConfig& bus) {
-  const std::string path = resolve_robot_path(config, bus.robot);
+control::ChainModel load_chain_file(const config::Config& config, const std::string& file, const std::string& owner) {
+  const std::string path = resolve_robot_path(config, file);
   try {
     if (path.ends_with(".urdf") || path.ends_with(".xml")) return control::load_urdf(path);
     return control::load_chain_yaml(path);
   } catch (const std::exception& e) {
-    throw std::runtime_error("bus '" + bus.name + "': robot '" + bus.robot + "': " + e.what());
+    throw std::runtime_error(owner + " '" + file + "': " + e.what());
   }
+}
+
+control::ChainModel load_robot(const config::Config& config, const config::BusConfig& bus) {
+  return load_chain_file(config, bus.robot, "bus '" + bus.name + "': robot");
 }
 
 std::unique_ptr<control::Plant> make_chain_plant(const config::Config& config, const config::BusConfig& bus,

@@ -7,9 +7,9 @@
 
 namespace motion::daemon {
 
-control::Delta3Robot load_delta3(const config::Config& config, const config::BusConfig& bus) {
-  const std::string path = resolve_robot_path(config, bus.robot);
-  const std::string where = "bus '" + bus.name + "': robot '" + bus.robot + "': ";
+control::Delta3Robot load_delta3_file(const config::Config& config, const std::string& file, const std::string& owner) {
+  const std::string path = resolve_robot_path(config, file);
+  const std::string where = owner + " '" + file + "': ";
   if (path.ends_with(".urdf") || path.ends_with(".xml")) {
     throw std::runtime_error(where + "a URDF describes a serial chain (plant: chain); plant delta3 needs a robot file "
                                      "with 'kind: delta3'");
@@ -19,6 +19,10 @@ control::Delta3Robot load_delta3(const config::Config& config, const config::Bus
   } catch (const std::exception& e) {
     throw std::runtime_error(where + e.what());
   }
+}
+
+control::Delta3Robot load_delta3(const config::Config& config, const config::BusConfig& bus) {
+  return load_delta3_file(config, bus.robot, "bus '" + bus.name + "': robot");
 }
 
 std::unique_ptr<control::Plant> make_delta3_plant(const config::Config& config, const config::BusConfig& bus,

@@ -108,6 +108,7 @@ groups:
     law: pid
     velocity_filter_hz: 200
     friction_feedforward: true
+    model: robots/leg_identified.urdf
     ctc:
       gains:
         - {natural_frequency_rad_s: 25.0, damping_ratio: 0.9}
