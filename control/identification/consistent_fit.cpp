@@ -1,9 +1,14 @@
 #include "control/identification/consistent_fit.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <Eigen/QR>
 
 #include "control/identification/physical_consistency.hpp"
@@ -12,75 +17,16 @@ namespace motion::ident {
 
 namespace {
 
-/// Which of the log-Cholesky factor's entries each θ of a link is, row-major in the lower triangle.
-constexpr int kRow[kInertialPerLink] = {0, 1, 1, 2, 2, 2, 3, 3, 3, 3};
-constexpr int kCol[kInertialPerLink] = {0, 0, 1, 0, 1, 2, 0, 1, 2, 3};
-
-bool squared_term(const ParameterLayout& layout, Eigen::Index k) {
+/// The parameters that must stay positive: each joint's Coulomb, viscous, Stribeck and armature term.
+std::vector<Eigen::Index> positive_terms(const ParameterLayout& layout) {
+  std::vector<Eigen::Index> out;
   for (Eigen::Index j = 0; j < layout.dof(); ++j) {
     for (JointTerm t : {JointTerm::kCoulomb, JointTerm::kViscous, JointTerm::kStribeck, JointTerm::kArmature}) {
-      if (layout.term(j, t) == k) return true;
+      if (const Eigen::Index k = layout.term(j, t); k >= 0) out.push_back(k);
     }
   }
-  return false;
+  return out;
 }
-
-class Parameterisation {
- public:
-  explicit Parameterisation(const ParameterLayout& layout) : links_(layout.dof()) {
-    squared_.resize(static_cast<std::size_t>(layout.size()));
-    for (Eigen::Index k = links_ * kInertialPerLink; k < layout.size(); ++k) squared_[static_cast<std::size_t>(k)] = squared_term(layout, k);
-  }
-
-  Eigen::VectorXd theta_of(const Eigen::VectorXd& pi) const {
-    Eigen::VectorXd theta(pi.size());
-    for (Eigen::Index i = 0; i < links_; ++i) {
-      const Eigen::LLT<Eigen::Matrix4d> llt(pseudo_inertia(pi, i));
-      if (llt.info() != Eigen::Success) throw std::invalid_argument("consistent fit: the prior's link " + std::to_string(i + 1) + " is not physically consistent");
-      const Eigen::Matrix4d l = llt.matrixL();
-      for (int k = 0; k < kInertialPerLink; ++k) {
-        const double v = l(kRow[k], kCol[k]);
-        theta[i * kInertialPerLink + k] = kRow[k] == kCol[k] ? std::log(v) : v;
-      }
-    }
-    for (Eigen::Index k = links_ * kInertialPerLink; k < pi.size(); ++k) {
-      // A square root of zero has no gradient: start a hair above it.
-      theta[k] = squared_[static_cast<std::size_t>(k)] ? std::sqrt(std::max(pi[k], 1e-8)) : pi[k];
-    }
-    return theta;
-  }
-
-  /// π(θ) and dπ/dθ.
-  void evaluate(const Eigen::VectorXd& theta, Eigen::VectorXd& pi, Eigen::MatrixXd& jac) const {
-    const Eigen::Index p = theta.size();
-    pi.resize(p);
-    jac = Eigen::MatrixXd::Zero(p, p);
-    for (Eigen::Index i = 0; i < links_; ++i) {
-      Eigen::Matrix4d l = Eigen::Matrix4d::Zero();
-      for (int k = 0; k < kInertialPerLink; ++k) {
-        const double t = theta[i * kInertialPerLink + k];
-        l(kRow[k], kCol[k]) = kRow[k] == kCol[k] ? std::exp(t) : t;
-      }
-      const Eigen::Index at = i * kInertialPerLink;
-      pi.segment<kInertialPerLink>(at) = link_parameters(l * l.transpose());
-      for (int k = 0; k < kInertialPerLink; ++k) {
-        Eigen::Matrix4d dl = Eigen::Matrix4d::Zero();
-        dl(kRow[k], kCol[k]) = kRow[k] == kCol[k] ? l(kRow[k], kCol[k]) : 1.0;
-        // J = L Lᵀ ⇒ dJ = dL Lᵀ + L dLᵀ, and the map from J to the ten parameters is linear.
-        jac.block<kInertialPerLink, 1>(at, at + k) = link_parameters(dl * l.transpose() + l * dl.transpose());
-      }
-    }
-    for (Eigen::Index k = links_ * kInertialPerLink; k < p; ++k) {
-      const bool sq = squared_[static_cast<std::size_t>(k)];
-      pi[k] = sq ? theta[k] * theta[k] : theta[k];
-      jac(k, k) = sq ? 2.0 * theta[k] : 1.0;
-    }
-  }
-
- private:
-  Eigen::Index links_;
-  std::vector<bool> squared_;
-};
 
 /// Relative scale of each parameter for the prior: its prior value, with floors by kind so a
 /// zero prior (no friction given) still has a unit.
@@ -97,6 +43,66 @@ Eigen::VectorXd prior_scale(const ParameterLayout& layout, const Eigen::VectorXd
   return s;
 }
 
+/// The logarithmic barrier of the consistent set, −Σ log det J_i(π) − Σ log π_k, with its
+/// gradient and Hessian. J_i is linear in link i's ten parameters, J = Σ_j π_j E_j, so
+/// ∂/∂π_j = −tr(J⁻¹E_j) and ∂²/∂π_j∂π_l = tr(J⁻¹E_j J⁻¹E_l).
+class Barrier {
+ public:
+  Barrier(const ParameterLayout& layout) : links_(layout.dof()), positive_(positive_terms(layout)) {
+    for (int j = 0; j < kInertialPerLink; ++j) {
+      Eigen::VectorXd unit = Eigen::VectorXd::Zero(kInertialPerLink);
+      unit[j] = 1.0;
+      basis_[static_cast<std::size_t>(j)] = pseudo_inertia(unit, 0);
+    }
+  }
+
+  /// The barrier at π; +∞ outside the strict interior.
+  double value(const Eigen::VectorXd& pi) const {
+    double v = 0.0;
+    for (Eigen::Index i = 0; i < links_; ++i) {
+      const Eigen::LLT<Eigen::Matrix4d> llt(pseudo_inertia(pi, i));
+      if (llt.info() != Eigen::Success) return INFINITY;
+      const Eigen::Vector4d d = Eigen::Matrix4d(llt.matrixL()).diagonal();
+      if (!(d.minCoeff() > 0.0)) return INFINITY;
+      v -= 2.0 * d.array().log().sum();
+    }
+    for (Eigen::Index k : positive_) {
+      if (!(pi[k] > 0.0)) return INFINITY;
+      v -= std::log(pi[k]);
+    }
+    return v;
+  }
+
+  /// Adds the barrier's gradient and Hessian at an interior π.
+  void add_derivatives(const Eigen::VectorXd& pi, Eigen::VectorXd& grad, Eigen::MatrixXd& hess) const {
+    for (Eigen::Index i = 0; i < links_; ++i) {
+      const Eigen::Matrix4d inv = pseudo_inertia(pi, i).inverse();
+      std::array<Eigen::Matrix4d, kInertialPerLink> w;
+      for (int j = 0; j < kInertialPerLink; ++j) w[static_cast<std::size_t>(j)] = inv * basis_[static_cast<std::size_t>(j)];
+      const Eigen::Index at = i * kInertialPerLink;
+      for (int j = 0; j < kInertialPerLink; ++j) {
+        grad[at + j] -= w[static_cast<std::size_t>(j)].trace();
+        for (int l = 0; l < kInertialPerLink; ++l) {
+          hess(at + j, at + l) += (w[static_cast<std::size_t>(j)] * w[static_cast<std::size_t>(l)]).trace();
+        }
+      }
+    }
+    for (Eigen::Index k : positive_) {
+      grad[k] -= 1.0 / pi[k];
+      hess(k, k) += 1.0 / (pi[k] * pi[k]);
+    }
+  }
+
+  /// How many barrier terms (the duality gap of a barrier minimiser is count()/t).
+  double count() const { return 4.0 * static_cast<double>(links_) + static_cast<double>(positive_.size()); }
+  const std::vector<Eigen::Index>& positive() const { return positive_; }
+
+ private:
+  Eigen::Index links_;
+  std::vector<Eigen::Index> positive_;
+  std::array<Eigen::Matrix4d, kInertialPerLink> basis_{};
+};
+
 }  // namespace
 
 ConsistentParameters consistent_parameters(const ParameterLayout& layout, const BaseParameters& base,
@@ -107,77 +113,102 @@ ConsistentParameters consistent_parameters(const ParameterLayout& layout, const 
   if (prior.size() != p || base.full_size() != p || base_estimate.size() != r || information.rows() != r) {
     throw std::invalid_argument("consistent fit: sizes of layout, base parameters and estimate differ");
   }
-  // H = AᵀA; a tiny ridge keeps the factor defined when H is only semi-definite by round-off.
-  const Eigen::MatrixXd h = 0.5 * (information + information.transpose());
-  const Eigen::MatrixXd a =
-      Eigen::LLT<Eigen::MatrixXd>(h + 1e-14 * h.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(r, r)).matrixU();
-  const Eigen::VectorXd scale = prior_scale(layout, prior);
-  const double w = std::sqrt(o.prior_weight);
-
-  const Parameterisation param(layout);
-  // Start from the prior, but with each joint term the data give directly taken from the estimate.
-  Eigen::VectorXd start = prior;
-  for (Eigen::Index k = 0; k < r; ++k) {
-    const Eigen::Index full = base.independent()[static_cast<std::size_t>(k)];
-    if (full >= layout.dof() * kInertialPerLink && (base.beta().row(k).array() == 0.0).all()) start[full] = base_estimate[k];
-  }
-  Eigen::VectorXd theta = param.theta_of(start);
-
-  const Eigen::MatrixXd ak = a * base.map();
-  Eigen::VectorXd pi;
-  Eigen::MatrixXd dpi;
-  const auto residual = [&](const Eigen::VectorXd& t, Eigen::VectorXd& res, Eigen::MatrixXd* jac) {
-    param.evaluate(t, pi, dpi);
-    res.resize(r + p);
-    res.head(r) = a * (base.map() * pi - base_estimate);
-    res.tail(p) = w * (pi - prior).cwiseQuotient(scale);
-    if (jac != nullptr) {
-      jac->resize(r + p, p);
-      jac->topRows(r) = ak * dpi;
-      jac->bottomRows(p) = w * scale.cwiseInverse().asDiagonal() * dpi;
+  for (Eigen::Index i = 0; i < layout.dof(); ++i) {
+    if (Eigen::LLT<Eigen::Matrix4d>(pseudo_inertia(prior, i)).info() != Eigen::Success) {
+      throw std::invalid_argument("consistent fit: the prior's link " + std::to_string(i + 1) +
+                                  " is not physically consistent");
     }
+  }
+  // The convex problem  min f(π) = (Kπ − π̂_b)ᵀ H (Kπ − π̂_b) + λ ‖S⁻¹(π − prior)‖²  over the
+  // consistent set, by the barrier method: minimise t·f + barrier by damped Newton steps for
+  // t growing twentyfold until the duality gap count/t is below the tolerance.
+  const Eigen::MatrixXd h = 0.5 * (information + information.transpose());
+  const Eigen::MatrixXd& k_map = base.map();
+  const Eigen::VectorXd s2inv = prior_scale(layout, prior).array().square().inverse().matrix();
+  const double lambda = o.prior_weight;
+  const Eigen::MatrixXd hess_f = 2.0 * (k_map.transpose() * h * k_map) + 2.0 * lambda * Eigen::MatrixXd(s2inv.asDiagonal());
+  const auto f_of = [&](const Eigen::VectorXd& pi) {
+    const Eigen::VectorXd e = k_map * pi - base_estimate;
+    return e.dot(h * e) + lambda * (pi - prior).cwiseAbs2().dot(s2inv);
+  };
+  const auto grad_f = [&](const Eigen::VectorXd& pi) -> Eigen::VectorXd {
+    return 2.0 * (k_map.transpose() * (h * (k_map * pi - base_estimate))) + 2.0 * lambda * (pi - prior).cwiseProduct(s2inv);
   };
 
-  Eigen::VectorXd res, trial_res;
-  Eigen::MatrixXd jac;
-  residual(theta, res, &jac);
-  double cost = res.squaredNorm();
-  double mu = 1e-3;
-  int it = 0;
-  bool converged = false;
-  for (; it < o.max_iterations && cost > 0.0 && !converged; ++it) {
-    const Eigen::VectorXd damping = jac.colwise().norm().transpose().cwiseMax(1e-12);
-    bool accepted = false;
-    for (int tries = 0; tries < 30 && !accepted; ++tries) {
-      Eigen::MatrixXd aug(r + 2 * p, p);
-      aug.topRows(r + p) = jac;
-      aug.bottomRows(p) = std::sqrt(mu) * damping.asDiagonal();
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(r + 2 * p);
-      rhs.head(r + p) = -res;
-      const Eigen::VectorXd step = aug.colPivHouseholderQr().solve(rhs);
-      const Eigen::VectorXd trial = theta + step;
-      residual(trial, trial_res, nullptr);
-      const double trial_cost = trial_res.squaredNorm();
-      if (std::isfinite(trial_cost) && trial_cost < cost) {
-        const double gain = cost - trial_cost;
-        theta = trial;
-        accepted = true;
-        mu = std::max(mu / 3.0, 1e-12);
-        residual(theta, res, &jac);
-        cost = trial_cost;
-        converged = gain < 1e-15 * cost;
-      } else {
-        mu *= 4.0;
-      }
+  // A Newton system, Jacobi-scaled, with two refinement steps.
+  const auto scaled_solve = [](const Eigen::MatrixXd& m, const Eigen::VectorXd& rhs) -> Eigen::VectorXd {
+    const Eigen::VectorXd d = m.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(d.asDiagonal() * m * d.asDiagonal());
+    Eigen::VectorXd x = d.cwiseProduct(ldlt.solve(d.cwiseProduct(rhs)));
+    for (int k = 0; k < 2; ++k) x += d.cwiseProduct(ldlt.solve(d.cwiseProduct(rhs - m * x)));
+    return x;
+  };
+  const Barrier barrier(layout);
+  // Without the constraints the minimum is one linear least-squares solve; when it is
+  // consistent it is the answer (so a consistent estimate is left where it is).
+  {
+    // As least squares, [A K; √λ S⁻¹] δ = [A (π̂_b − K prior); 0] with AᵀA = H, by QR: the
+    // normal equations would square a condition number that is already large.
+    const Eigen::MatrixXd a =
+        Eigen::LLT<Eigen::MatrixXd>(h + 1e-14 * h.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(r, r)).matrixU();
+    Eigen::MatrixXd stacked(r + p, p);
+    stacked.topRows(r) = a * k_map;
+    stacked.bottomRows(p) = std::sqrt(lambda) * Eigen::MatrixXd(s2inv.cwiseSqrt().asDiagonal());
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(r + p);
+    rhs.head(r) = a * (base_estimate - k_map * prior);
+    const Eigen::VectorXd free = prior + stacked.colPivHouseholderQr().solve(rhs);
+    if (free.allFinite() && physically_consistent(layout, free)) {
+      ConsistentParameters out;
+      out.pi = free;
+      out.base = k_map * free;
+      const Eigen::VectorXd e = out.base - base_estimate;
+      out.mahalanobis = std::sqrt(std::max(e.dot(h * e), 0.0));
+      return out;
     }
-    if (!accepted) break;  // no step lowers the cost: at the minimum to round-off
   }
-  residual(theta, res, nullptr);
+  Eigen::VectorXd pi = prior;
+  const Eigen::VectorXd scale = prior_scale(layout, prior);
+  for (Eigen::Index k : barrier.positive()) pi[k] = std::max(pi[k], 1e-3 * scale[k]);  // strictly inside
+
+  // The first t balances the two parts' gradients; the gap tolerance is absolute in f's units
+  // (squared standard deviations), far below what a fit can tell.
+  Eigen::VectorXd gb = Eigen::VectorXd::Zero(p);
+  Eigen::MatrixXd hb = Eigen::MatrixXd::Zero(p, p);
+  barrier.add_derivatives(pi, gb, hb);
+  double t = std::clamp(gb.norm() / std::max(grad_f(pi).norm(), 1e-300), 1e-12, 1e12);
+  const double gap = o.tolerance;
+  int newton_steps = 0;
+  for (int outer = 0; outer < 200 && newton_steps < o.max_iterations; ++outer) {
+    for (int inner = 0; inner < 100 && newton_steps < o.max_iterations; ++inner, ++newton_steps) {
+      Eigen::VectorXd g = t * grad_f(pi);
+      Eigen::MatrixXd hs = t * hess_f;
+      barrier.add_derivatives(pi, g, hs);
+      // (Scaled: the data's curvature and the prior's differ by many orders of magnitude.)
+      const Eigen::VectorXd step = scaled_solve(hs, -g);
+      const double decrement = -g.dot(step);  // Newton decrement squared
+      if (!std::isfinite(decrement) || decrement < 1e-12) break;
+      const double phi = t * f_of(pi) + barrier.value(pi);
+      double alpha = 1.0;
+      Eigen::VectorXd trial = pi + step;
+      double trial_phi = t * f_of(trial) + barrier.value(trial);
+      while (!(trial_phi <= phi - 0.25 * alpha * decrement) && alpha > 1e-12) {
+        alpha *= 0.5;
+        trial = pi + alpha * step;
+        trial_phi = t * f_of(trial) + barrier.value(trial);
+      }
+      if (!(trial_phi < phi)) break;  // no progress at round-off
+      pi = trial;
+    }
+    if (barrier.count() / t < gap) break;
+    t *= 20.0;
+  }
+
   ConsistentParameters out;
   out.pi = pi;
-  out.base = base.map() * pi;
-  out.mahalanobis = res.head(r).norm();
-  out.iterations = it;
+  out.base = k_map * pi;
+  const Eigen::VectorXd e = out.base - base_estimate;
+  out.mahalanobis = std::sqrt(std::max(e.dot(h * e), 0.0));
+  out.iterations = newton_steps;
   return out;
 }
 

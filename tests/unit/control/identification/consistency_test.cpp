@@ -70,8 +70,9 @@ TEST(ConsistentFit, LeavesAConsistentSetUnchanged) {
   EXPECT_LT(out.mahalanobis, 1e-6);
 }
 
-// Disabled: Levenberg–Marquardt stalls far from the estimate from the nominal prior (open).
-TEST(ConsistentFit, DISABLED_ReachesConsistentBaseParametersFromAnotherPrior) {
+// The truth is consistent, so the constrained minimum is within the prior's tiny pull of the
+// estimate: the fit must reach it from the nominal model however far that is.
+TEST(ConsistentFit, ReachesConsistentBaseParametersFromAnotherPrior) {
   Ur5Fixture f;
   std::mt19937_64 rng(8);
   // The truth: heavier links with moved centres of mass, friction on every joint.
@@ -102,8 +103,7 @@ TEST(ConsistentFit, DISABLED_ReachesConsistentBaseParametersFromAnotherPrior) {
 
 // Data that no consistent link explains (a negative mass combination) still give a consistent
 // set, the nearest one in the estimate's metric.
-// Disabled: a link driven to the boundary (a singular pseudo-inertia) fails the strict test (open).
-TEST(ConsistentFit, DISABLED_AlwaysReturnsAConsistentSet) {
+TEST(ConsistentFit, AlwaysReturnsAConsistentSet) {
   Ur5Fixture f;
   const Eigen::VectorXd prior = parameters_of(f.model, f.layout);
   Eigen::VectorXd b = f.base.from_full(prior);
