@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <stdexcept>
 
 #include "control/identification/excitation_design.hpp"
 #include "control/identification/identification_error.hpp"
@@ -23,6 +25,8 @@ constexpr double kFrictionBound = 0.05;             // each Coulomb and viscous 
 // "Nearly as well": computed torque on the identified model within 20 % of the true model's
 // tracking error, and the nominal model (the one the controller had) visibly worse.
 constexpr double kTrackingRatioBound = 1.2;
+// The friction the excitation runs' law allows for, unmodelled, as a fraction of the rated torque.
+constexpr double kFrictionFraction = 0.05;
 
 ident::JointTerms joint_terms(const CommonOptions& c) {
   ident::JointTerms t;
@@ -160,11 +164,41 @@ int run_simulate(const SimulateOptions& o) {
   setup.seed = o.seed;
   setup.noise_seed = o.seed;
   setup.acceleration_limit_rad_s2 = limits.acceleration_rad_s2;
+  // The excitation runs' law does not lean on the nominal inertia: PID gains on each joint's
+  // inertia bound (the nominal arm carrying the payload bound), the nominal model's gravity and
+  // inertia diagonal as feedforward.
+  setup.law = Law::kPid;
+  const auto size_law = [&](const ident::FourierExcitation& e, MachineSetup& s, bool report) {
+    const InertiaRange inertia = inertia_range(nominal, e, control::JointVector::Zero(n), o.payload);
+    s.pid_gains = triple_pole_gains(inertia.low, o.tracking_natural_frequency_rad_s);
+    // The following-error limit each joint needs under that rule: the peak error of a step of
+    // the whole unmodelled torque bound, never below the group's own limit.
+    const control::JointVector d = unmodelled_torque_bound(nominal, e, control::JointVector::Zero(n), o.payload, kFrictionFraction);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      s.following_error_rad[static_cast<std::size_t>(j)] = step_error_peak_rad(d[j], inertia.low[j], o.tracking_natural_frequency_rad_s);
+    }
+    if (!report) return;
+    std::printf("excitation runs' law: PID, triple pole at -%.3g rad/s on each joint's smallest inertia J along the run (nominal "
+                "model with a %.3g kg payload of radius %.3g m), nominal gravity and inertia-diagonal feedforward\n",
+                o.tracking_natural_frequency_rad_s, o.payload.mass_kg, o.payload.radius_m);
+    std::printf("%-22s %10s %10s %12s %12s %12s %14s %10s %12s\n", "joint", "J kg m2", "max/J", "Kp N m/rad", "Kd N m s/rad",
+                "Ki N m/rad/s", "mrad per N m", "d N m", "FE lim mrad");
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const control::PidAxisGains& g = s.pid_gains[static_cast<std::size_t>(j)];
+      std::printf("%-22s %10.4g %10.3g %12.4g %12.4g %12.4g %14.4g %10.4g %12.4g\n", names[static_cast<std::size_t>(j)].c_str(),
+                  inertia.low[j], inertia.high[j] / inertia.low[j], g.kp, g.kd, g.ki,
+                  1e3 * step_error_peak_rad(1.0, inertia.low[j], o.tracking_natural_frequency_rad_s), d[j],
+                  1e3 * std::max(s.following_error_limit_rad, s.following_error_rad[static_cast<std::size_t>(j)]));
+    }
+  };
+  size_law(design.excitation, setup, true);
   const CycleRun run = run_on_cycle(setup, design.excitation, o.periods);
   const std::string csv = o.record_out.empty() ? sibling(o.common.out, "_excitation.csv") : o.record_out;
   const ident::Recording recording = recorded(run, names, csv);
-  std::printf("recorded %zu cycles (%.1f s simulated) to %s; computed torque on %s tracked with RMS error %.3g mrad\n",
-              run.cycles.size(), run.seconds, csv.c_str(), o.common.robot.c_str(), 1e3 * rms_of(run.rms_error_rad));
+  std::printf("recorded %zu cycles (%.1f s simulated) to %s; tracked with RMS error %.3g mrad over the series, "
+              "largest following error %.3g mrad (limit %.3g mrad)\n",
+              run.cycles.size(), run.seconds, csv.c_str(), 1e3 * rms_of(run.rms_error_rad), 1e3 * run.max_error_rad,
+              1e3 * setup.following_error_limit_rad);
 
   const ident::Identification id = ident::identify(nominal, recording, identify_options(o.common));
   print_samples(id);
@@ -182,8 +216,10 @@ int run_simulate(const SimulateOptions& o) {
   vo.period_s = 0.7 * o.period_s;
   vo.iterations = std::max(100, o.iterations / 5);
   const ident::ExcitationDesign validation = ident::design_excitation(regressor, base, limits, vo);
-  setup.noise_seed = o.seed + 1000;
-  const CycleRun vrun = run_on_cycle(setup, validation.excitation, 1);
+  MachineSetup vsetup = setup;
+  vsetup.noise_seed = o.seed + 1000;
+  size_law(validation.excitation, vsetup, false);
+  const CycleRun vrun = run_on_cycle(vsetup, validation.excitation, 1);
   const std::string vcsv = sibling(csv, "_validation.csv");
   ident::SampleReport vreport;
   const ident::IdentificationSamples vs = ident::prepare_samples(recorded(vrun, names, vcsv), identify_options(o.common).samples, vreport);
@@ -209,21 +245,34 @@ int run_simulate(const SimulateOptions& o) {
     pass = pass && rb_id[static_cast<std::size_t>(j)] <= rigid_bound && ec <= kFrictionBound && ev <= kFrictionBound;
   }
 
-  // Computed torque on the validation trajectory with three models of the same plant.
+  // Computed torque on the validation trajectory with three models of the same plant; a model
+  // too wrong for it stops the group (a fault), which counts as the worst tracking.
   const control::ChainModel* models[] = {&plant, &identified, &nominal};
   const char* labels[] = {"true", "identified", "nominal"};
   double tracking[3];
+  std::string faults[3];
   for (int m = 0; m < 3; ++m) {
-    MachineSetup s = setup;
+    MachineSetup s = vsetup;
+    s.law = Law::kComputedTorque;
     s.model = models[m];
-    tracking[m] = rms_of(run_on_cycle(s, validation.excitation, 1).rms_error_rad);
+    try {
+      tracking[m] = rms_of(run_on_cycle(s, validation.excitation, 1).rms_error_rad);
+    } catch (const std::runtime_error& e) {
+      tracking[m] = std::numeric_limits<double>::infinity();
+      faults[m] = e.what();
+    }
   }
-  std::printf("\ncomputed torque on the validation trajectory, RMS tracking error over the joints:\n");
+  std::printf("\ncomputed torque (wn %.3g rad/s, zeta %.3g) on the validation trajectory, RMS tracking error over the joints:\n",
+              setup.gains.natural_frequency_rad_s, setup.gains.damping_ratio);
   for (int m = 0; m < 3; ++m) {
-    std::printf("  %-10s model: %8.4f mrad  (ratio to the true model %.3f)\n", labels[m], 1e3 * tracking[m], tracking[m] / tracking[0]);
+    if (faults[m].empty()) {
+      std::printf("  %-10s model: %8.4f mrad  (ratio to the true model %.3f)\n", labels[m], 1e3 * tracking[m], tracking[m] / tracking[0]);
+    } else {
+      std::printf("  %-10s model: stopped: %s\n", labels[m], faults[m].c_str());
+    }
   }
   const double ratio = tracking[1] / tracking[0];
-  pass = pass && ratio <= kTrackingRatioBound && tracking[2] > tracking[1];
+  pass = pass && faults[0].empty() && faults[1].empty() && ratio <= kTrackingRatioBound && tracking[2] > tracking[1];
   std::printf("identified/true tracking-error ratio %.3f (bound %.2f); nominal/true %.3f\n", ratio, kTrackingRatioBound,
               tracking[2] / tracking[0]);
   std::printf("\nregrouping of the base parameters:\n%s", base.regrouping(layout).c_str());

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tools/motion-ident/cycle_run.hpp"
+#include "tools/motion-ident/tracking_gains.hpp"
 
 namespace motion::ident_tool {
 
@@ -27,11 +28,15 @@ struct SimulateOptions {
   std::vector<double> bounds_rad;  ///< lo,hi per joint: self-collision-free range; empty: the joint limits
   double acceleration_limit_rad_s2 = 8.0;
   double period_s = 10.0;
-  int harmonics = 5;
+  int harmonics = 5;  ///< at most control::kMaxHarmonics: the cycle plays the series itself
   int periods = 3;
   double margin = 0.8;
   int iterations = 1500;
   std::uint64_t seed = 1;
+  /// The excitation runs' law: PID in torque units, a triple pole at −ωn on each joint's inertia
+  /// with the payload bound (tracking_gains.hpp). The computed-torque comparison keeps its own.
+  double tracking_natural_frequency_rad_s = 30.0;
+  PayloadBound payload;
   bool check = false;       ///< exit non-zero unless the figures meet the study's bounds
 };
 

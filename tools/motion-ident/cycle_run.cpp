@@ -1,5 +1,6 @@
 #include "tools/motion-ident/cycle_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -8,7 +9,6 @@
 #include "control/models/chain_dynamics.hpp"
 #include "control/plants/chain_plant.hpp"
 #include "daemon/cycle/motion_cycle.hpp"
-#include "daemon/cycle/trajectory_command.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "drivers/sim/sim_bus.hpp"
 #include "rt/clock.hpp"
@@ -20,9 +20,8 @@ namespace {
 using daemon::GroupCommand;
 using daemon::GroupState;
 
-constexpr int kWaypointsPerPeriod = static_cast<int>(GroupCommand::kMaxWaypoints);
-constexpr double kMoveToStartS = 2.0;
 constexpr double kSettleS = 0.3;
+constexpr int kCheckSamples = 4096;  ///< states per period where the series is checked
 
 control::JointFriction friction_of(const control::ChainModel& m) {
   control::JointFriction f;
@@ -74,48 +73,51 @@ std::unique_ptr<daemon::AxisGroup> make_group(const MachineSetup& s) {
     }
     l.velocity_rad_s = j.velocity_limit;
     l.acceleration_rad_s2 = s.acceleration_limit_rad_s2[i];
-    // The excitation bounds position, velocity and acceleration; a path through its waypoints
-    // has jerk peaks no limit of the excitation speaks of, so jerk is not what bounds it here.
+    // The series bounds position, velocity and acceleration; the quintic move to its start is
+    // bounded by its duration, so jerk is not what bounds either here.
     l.jerk_rad_s3 = 1e5;
     l.torque_nm = j.effort_limit;
-    l.following_error_rad = s.following_error_limit_rad;
+    l.following_error_rad = std::max(s.following_error_limit_rad, s.following_error_rad[static_cast<std::size_t>(i)]);
     l.velocity_fault_rad_s = 1.5 * j.velocity_limit;
   }
-  control::CtcConfig cfg;
-  cfg.torque_limit_nm.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    cfg.axis[i] = s.gains;
-    cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
-  }
-  cfg.friction.enabled = true;
-  cfg.friction.friction = friction_of(model);
   daemon::LawBundle law;
   law.model = std::make_unique<control::ChainDynamics>(model);
-  law.law = std::make_unique<control::ComputedTorqueController>(*law.model, cfg);
+  if (s.law == Law::kComputedTorque) {
+    control::CtcConfig cfg;
+    cfg.torque_limit_nm.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      cfg.axis[i] = s.gains;
+      cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
+    }
+    cfg.friction.enabled = true;
+    cfg.friction.friction = friction_of(model);
+    law.law = std::make_unique<control::ComputedTorqueController>(*law.model, cfg);
+  } else {
+    control::PidConfig cfg;
+    cfg.torque_limit_nm.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      cfg.axis[i] = s.pid_gains[static_cast<std::size_t>(i)];
+      cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
+    }
+    cfg.gravity_feedforward = true;
+    cfg.acceleration_feedforward = true;
+    cfg.friction.enabled = true;
+    cfg.friction.friction = friction_of(model);
+    law.law = std::make_unique<control::PidController>(n, cfg, law.model.get());
+  }
   return std::make_unique<daemon::AxisGroup>(gp, std::move(law));
 }
 
-/// Plays the identification program on the cycle: enable, move to the start, the periods.
+/// Plays the identification program on the cycle: enable, then the excitation command.
 class ExcitationTask final : public rt::CycleTask {
  public:
-  ExcitationTask(daemon::MotionCycle& cycle, const ident::FourierExcitation& e, int periods, CycleRun& run)
-      : cycle_(cycle), e_(e), periods_(periods), run_(run), n_(e.dof()) {
-    control::JointVector q, qd, qdd;
-    e_.sample(0.0, q, qd, qdd);
-    move_.type = GroupCommand::Type::kMove;
-    move_.duration_s = kMoveToStartS;
-    for (Eigen::Index i = 0; i < n_; ++i) move_.target_rad[static_cast<std::size_t>(i)] = q[i];
-    period_.type = GroupCommand::Type::kTrajectory;
-    period_.waypoint_count = static_cast<std::uint8_t>(kWaypointsPerPeriod);
-    for (int w = 0; w < kWaypointsPerPeriod; ++w) {
-      const double t = e_.period_s * (w + 1) / kWaypointsPerPeriod;
-      e_.sample(t, q, qd, qdd);
-      period_.waypoint_time_s[static_cast<std::size_t>(w)] = t;
-      for (Eigen::Index i = 0; i < n_; ++i) period_.waypoint_rad[static_cast<std::size_t>(w)][static_cast<std::size_t>(i)] = q[i];
-    }
+  ExcitationTask(daemon::MotionCycle& cycle, const control::FourierSeries& series, int periods, double move_s, CycleRun& run)
+      : cycle_(cycle), run_(run), n_(series.dof) {
+    excitation_.type = GroupCommand::Type::kExcitation;
+    excitation_.excitation = series;
+    excitation_.periods = static_cast<std::uint32_t>(periods);
+    excitation_.duration_s = move_s;
   }
-
-  const GroupCommand& period_command() const noexcept { return period_; }
 
   bool run_cycle(const rt::CycleTiming& t, rt::PhaseTimes& phases) noexcept override {
     if (t.cycle == 1) push(GroupCommand::Type::kEnable);
@@ -124,9 +126,10 @@ class ExcitationTask final : public rt::CycleTask {
     while (cycle_.samples().try_pop(s)) record(s);
     rt::Event ev;
     while (cycle_.events().pop(ev)) on_event(ev);
-    if (stage_ == Stage::kEnabling && last_state_ == GroupState::kEnabled) {
-      push_command(move_);
-      stage_ = Stage::kMoving;
+    // From rest on the reference: after the ramp that starts tracking, as a trajectory waits.
+    if (stage_ == Stage::kEnabling && last_state_ == GroupState::kEnabled && last_source_ == daemon::MotionSource::kHold) {
+      push_command(excitation_);
+      stage_ = Stage::kExciting;
     }
     if (stage_ == Stage::kDone && t.t_k >= done_at_) return false;
     if (last_state_ == GroupState::kFault || !failure.empty()) return false;
@@ -135,8 +138,17 @@ class ExcitationTask final : public rt::CycleTask {
 
   std::string failure;
 
+  std::vector<double> rms_error() const {
+    std::vector<double> out;
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      out.push_back(series_cycles_ > 0 ? std::sqrt(error_sq_[static_cast<std::size_t>(i)] / static_cast<double>(series_cycles_)) : 0.0);
+    }
+    return out;
+  }
+  double max_error() const noexcept { return max_error_; }
+
  private:
-  enum class Stage : std::uint8_t { kEnabling, kMoving, kExciting, kDone };
+  enum class Stage : std::uint8_t { kEnabling, kExciting, kDone };
 
   void push(GroupCommand::Type type) {
     GroupCommand c;
@@ -151,10 +163,12 @@ class ExcitationTask final : public rt::CycleTask {
 
   void record(const daemon::CycleSample& s) {
     last_state_ = s.state;
+    last_source_ = s.source;
     RecordedCycle r;
     r.cycle = s.cycle;
     r.t_k = s.t_k;
     const drivers::ProcessImage& image = cycle_.image(0);
+    const bool series = s.source == daemon::MotionSource::kExcitation;
     for (Eigen::Index i = 0; i < n_; ++i) {
       const auto a = static_cast<std::size_t>(i);
       r.q[a] = s.position_rad[a];
@@ -164,11 +178,10 @@ class ExcitationTask final : public rt::CycleTask {
       r.ferr[a] = s.following_error_rad[a];
       r.tau_measured[a] = image.feedback[a].torque_nm;
       r.drive_state[a] = static_cast<std::uint8_t>(drivers::cia402::decode_state(s.statusword[a]));
-      if (stage_ == Stage::kExciting) {
-        error_sq_[a] += s.following_error_rad[a] * s.following_error_rad[a];
-      }
+      if (series) error_sq_[a] += s.following_error_rad[a] * s.following_error_rad[a];
+      if (s.state == GroupState::kEnabled) max_error_ = std::max(max_error_, std::abs(s.following_error_rad[a]));
     }
-    if (stage_ == Stage::kExciting) ++exciting_cycles_;
+    if (series) ++series_cycles_;
     run_.cycles.push_back(r);
   }
 
@@ -183,45 +196,24 @@ class ExcitationTask final : public rt::CycleTask {
       failure = "the group refused command " + std::to_string(static_cast<long long>(ev.value)) + " (reason " +
                 std::to_string(ev.limit) + ")";
     }
-    if (ev.code != rt::EventCode::kMotionDone) return;
-    if (stage_ == Stage::kMoving || (stage_ == Stage::kExciting && done_periods_ < periods_)) {
-      if (stage_ == Stage::kExciting) ++done_periods_;
-      if (done_periods_ < periods_) {
-        push_command(period_);
-        stage_ = Stage::kExciting;
-        return;
-      }
-    } else if (stage_ == Stage::kExciting) {
-      ++done_periods_;
+    if (ev.code == rt::EventCode::kMotionDone && stage_ == Stage::kExciting) {
+      stage_ = Stage::kDone;
+      done_at_ = ev.t_k + rt::from_seconds(kSettleS);
     }
-    stage_ = Stage::kDone;
-    done_at_ = ev.t_k + rt::from_seconds(kSettleS);
   }
 
- public:
-  std::vector<double> rms_error() const {
-    std::vector<double> out;
-    for (Eigen::Index i = 0; i < n_; ++i) {
-      out.push_back(exciting_cycles_ > 0 ? std::sqrt(error_sq_[static_cast<std::size_t>(i)] / static_cast<double>(exciting_cycles_)) : 0.0);
-    }
-    return out;
-  }
-
- private:
   daemon::MotionCycle& cycle_;
-  const ident::FourierExcitation& e_;
-  int periods_;
   CycleRun& run_;
   Eigen::Index n_;
-  GroupCommand move_;
-  GroupCommand period_;
+  GroupCommand excitation_;
   Stage stage_ = Stage::kEnabling;
   GroupState last_state_ = GroupState::kDisabled;
-  int done_periods_ = 0;
+  daemon::MotionSource last_source_ = daemon::MotionSource::kHold;
   rt::Nanos done_at_ = 0;
   std::uint64_t sequence_ = 0;
   std::array<double, drivers::kMaxAxes> error_sq_{};
-  std::uint64_t exciting_cycles_ = 0;
+  std::uint64_t series_cycles_ = 0;
+  double max_error_ = 0.0;
 };
 
 }  // namespace
@@ -239,28 +231,32 @@ CycleRun run_on_cycle(const MachineSetup& s, const ident::FourierExcitation& e, 
     auto& image = cycle.image(0);
     cycle.group(0).bind(static_cast<std::size_t>(i), &image.feedback[static_cast<std::size_t>(i)], &image.command[static_cast<std::size_t>(i)]);
   }
-  ExcitationTask task(cycle, e, periods, run);
-  // Check the trajectory the group will be sent, as the command server does, for a clear error.
+  // Check the series against the group's limits, as the command server checks a command, for
+  // a clear error before anything moves.
+  const control::FourierSeries series = e.series();
   {
-    control::JointVector q, qd, qdd;
-    e.sample(0.0, q, qd, qdd);
+    const daemon::GroupParams& gp = cycle.group(0).params();
+    control::JointVector q_min(e.dof()), q_max(e.dof());
     control::JointLimits limits;
     limits.velocity.resize(e.dof());
     limits.acceleration.resize(e.dof());
     limits.jerk.resize(e.dof());
     for (Eigen::Index i = 0; i < e.dof(); ++i) {
-      const daemon::AxisLimits& l = cycle.group(0).params().limits[i];
+      const daemon::AxisLimits& l = gp.limits[static_cast<std::size_t>(i)];
+      q_min[i] = l.position_min_rad;
+      q_max[i] = l.position_max_rad;
       limits.velocity[i] = l.velocity_rad_s;
       limits.acceleration[i] = l.acceleration_rad_s2;
       limits.jerk[i] = l.jerk_rad_s3;
     }
-    control::PlannedMotion motion;
-    const control::PlanStatus status = daemon::plan_trajectory(task.period_command(), q, limits, motion);
-    if (status != control::PlanStatus::kOk) {
-      throw std::runtime_error("the excitation's waypoint path exceeds the axes' limits (plan status " +
-                               std::to_string(static_cast<int>(status)) + "): lower --margin");
+    int joint = -1;
+    const control::SeriesCheck check = control::check_series(series, q_min, q_max, limits, kCheckSamples, joint);
+    if (check != control::SeriesCheck::kOk) {
+      throw std::runtime_error("the excitation leaves the axes' limits (check " + std::to_string(static_cast<int>(check)) +
+                               ", joint " + std::to_string(joint + 1) + "): lower --margin");
     }
   }
+  ExcitationTask task(cycle, series, periods, s.move_to_start_s, run);
   cycle.activate();
   const std::uint64_t period_cycles = static_cast<std::uint64_t>(rt::from_seconds(e.period_s) / s.period_ns);
   run.cycles.reserve(static_cast<std::size_t>(period_cycles) * static_cast<std::size_t>(periods) + 10000);
@@ -273,6 +269,7 @@ CycleRun run_on_cycle(const MachineSetup& s, const ident::FourierExcitation& e, 
   cycle.deactivate();
   if (!task.failure.empty()) throw std::runtime_error(task.failure);
   run.rms_error_rad = task.rms_error();
+  run.max_error_rad = task.max_error();
   run.seconds = run.cycles.empty() ? 0.0 : rt::to_seconds(run.cycles.back().t_k - run.cycles.front().t_k);
   return run;
 }

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "control/identification/fourier_excitation.hpp"
 #include "control/laws/computed_torque.hpp"
+#include "control/laws/pid.hpp"
 #include "control/models/chain_model.hpp"
 #include "tools/motion-ident/record_csv.hpp"
 #include "tools/motion-ident/sensed_bus.hpp"
@@ -18,6 +20,12 @@ namespace motion::ident_tool {
 /// of bus delay.
 enum class Noise : std::uint8_t { kNone, kRealistic };
 
+/// The group's law in a run: computed torque on `model` (Kp = ωn², Kd = 2ζωn, in acceleration
+/// units, so as good as the model's inertia), or independent-joint PID in torque units with
+/// `model`'s gravity and inertia-diagonal feedforward (tracking_gains.hpp), which does not lean on
+/// the model's inertia and so tolerates a model that is wrong, as a nominal one is.
+enum class Law : std::uint8_t { kComputedTorque, kPid };
+
 struct MachineSetup {
   const control::ChainModel* plant = nullptr;  ///< the truth: the simulated arm, its <dynamics> as friction
   const control::ChainModel* model = nullptr;  ///< the controller's model (its friction fed forward)
@@ -28,26 +36,35 @@ struct MachineSetup {
   std::uint64_t noise_seed = 1;  ///< this run's noise sequence
   rt::Nanos period_ns = rt::kNanosPerMilli;
   int substeps = 5;
+  Law law = Law::kComputedTorque;
   /// Computed torque's poles (Kp = ωn², Kd = 2ζωn), as the shipped UR5 example (ur5_ctc.yaml).
   control::CtcAxisGains gains{40.0, 1.0};
+  /// Law::kPid's gains per joint (N m/rad, N m/(rad s), N m s/rad): triple_pole_gains.
+  std::array<control::PidAxisGains, control::kMaxJoints> pid_gains{};
   control::JointVector acceleration_limit_rad_s2;  ///< the group's own (also its stop ramp)
   double following_error_limit_rad = 0.1;
+  /// Per axis where larger (0: the limit above): a derived study limit (tracking_gains.hpp).
+  std::array<double, control::kMaxJoints> following_error_rad{};
+  double move_to_start_s = 2.0;  ///< the move to the series' start takes at least this long
 };
 
 /// What one run through the cycle gave.
 struct CycleRun {
   std::vector<RecordedCycle> cycles;  ///< every cycle, from the first
-  std::vector<double> rms_error_rad;  ///< per axis over the excitation's cycles only
+  std::vector<double> rms_error_rad;  ///< per axis over the series' cycles only (source excitation)
+  double max_error_rad = 0.0;         ///< largest |reference − position| while tracking, any axis
   std::array<double, drivers::kMaxAxes> torque_bias_nm{};  ///< what the torque readings carried
   double seconds = 0.0;  ///< simulated time
 };
 
 /// Runs `periods` periods of `excitation` on a simulated bus carrying `setup.plant`, with the
-/// daemon's own axis group and motion cycle on simulated time, computed torque on `setup.model`:
-/// enable, a quintic move from rest at the zero position to the excitation's start, then one
-/// trajectory command (64 timed waypoints of the series, the same command `motionctl
-/// trajectory` sends) per period, each from rest to rest. Every cycle is recorded. Throws
-/// std::runtime_error if the group faults (naming the event) or refuses a command.
+/// daemon's own axis group and motion cycle on simulated time, `setup.law` on `setup.model`:
+/// enable, then one excitation command: a quintic move from rest at the zero position to the
+/// series' start, then the series itself, sampled in closed form by the group's reference
+/// generator for `periods` periods. The series is checked against the group's limits first
+/// (control::check_series, as the command server checks a command). Every cycle is recorded.
+/// Throws std::runtime_error if the series leaves the limits, the group faults (naming the
+/// event) or refuses the command.
 CycleRun run_on_cycle(const MachineSetup& setup, const ident::FourierExcitation& excitation, int periods);
 
 }  // namespace motion::ident_tool

@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
 
   motion::ident_tool::SimulateOptions sim;
   auto* simulate = app.add_subcommand("simulate",
-                                      "design an excitation, run it on a simulated TRUE arm through motiond's cycle under computed "
-                                      "torque on NOMINAL, fit, write ID.urdf, validate on a second run and compare with the truth");
+                                      "design an excitation, run it on a simulated TRUE arm through motiond's cycle under a PID sized "
+                                      "for a payload bound with NOMINAL's feedforward, fit, write ID.urdf, validate on a second run and "
+                                      "compare computed torque with the true, identified and nominal models");
   add_common(*simulate, sim.common);
   simulate->add_option("--plant", sim.plant, "the true arm (URDF, friction in <dynamics>)")->required()->check(CLI::ExistingFile);
   std::string noise = "none";
@@ -42,11 +43,24 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   simulate->add_option("--acceleration-limit", sim.acceleration_limit_rad_s2, "rad/s² for every joint")->capture_default_str()->check(CLI::PositiveNumber);
   simulate->add_option("--period", sim.period_s, "excitation period (s)")->capture_default_str()->check(CLI::PositiveNumber);
-  simulate->add_option("--harmonics", sim.harmonics, "harmonics per joint")->capture_default_str()->check(CLI::Range(2, 20));
+  simulate->add_option("--harmonics", sim.harmonics, "harmonics per joint")->capture_default_str()->check(CLI::Range(2, 10));
   simulate->add_option("--periods", sim.periods, "periods recorded")->capture_default_str()->check(CLI::Range(1, 100));
   simulate->add_option("--margin", sim.margin, "fraction of each limit the excitation uses")->capture_default_str()->check(CLI::Range(0.05, 1.0));
   simulate->add_option("--iterations", sim.iterations, "evaluations of the excitation optimiser")->capture_default_str()->check(CLI::PositiveNumber);
   simulate->add_option("--seed", sim.seed, "seed of the optimiser and of the noise")->capture_default_str();
+  simulate->add_option("--tracking-wn", sim.tracking_natural_frequency_rad_s,
+                       "excitation runs: the PID's triple pole (rad/s) on each joint's inertia bound")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  simulate->add_option("--payload-bound", sim.payload.mass_kg, "excitation runs: the payload the gains allow for (kg)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  simulate->add_option("--payload-radius", sim.payload.radius_m, "excitation runs: that payload as a solid sphere of this radius (m)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  simulate->add_option("--payload-offset", sim.payload.offset_m,
+                       "excitation runs: that payload's centre from the last link's frame along the last joint's axis (m)")
+      ->capture_default_str();
   simulate->add_flag("--check", sim.check, "exit 1 unless the figures meet the study's bounds");
 
   motion::ident_tool::FitCommandOptions fit;

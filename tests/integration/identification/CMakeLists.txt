@@ -15,9 +15,11 @@ add_test(NAME motion_ident_study_noise_free
   COMMAND motion-ident ${ident_study_args} --noise none --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf)
 add_test(NAME motion_ident_study_realistic
   COMMAND motion-ident ${ident_study_args} --noise realistic --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
-# Disabled, and shown so by ctest, until they pass: at the default margin the 64-waypoint path
-# through the designed series needs more acceleration than the limits give (plan status 3), and
-# at a margin of 0.3 computed torque on the nominal model leaves the wrist's friction unmodelled
-# and the group stops on following error during the move to the start (docs/identification.md).
-set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 600
+# Disabled, and shown so by ctest, until they pass. The excitation now runs through the cycle as
+# the series itself (an excitation command) under a law sized for a payload bound; noise-free the
+# run completes, but the consistent fit from the nominal prior stalls thousands of sigma from the
+# (accurate) least-squares estimate at a degenerate link, which the URDF check refuses; with
+# realistic noise the excitation run's PID stops on a wrist's velocity limit (docs/identification.md).
+# Each run takes a few seconds to the fit; the timeout leaves room for the whole study.
+set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300
   DISABLED TRUE)

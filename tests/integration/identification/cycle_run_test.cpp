@@ -1,5 +1,5 @@
 // A short excitation through the daemon's own cycle on a simulated two-link arm: every cycle
-// is recorded, the group follows the Fourier series it was given, and a fit of that very run
+// is recorded, the group follows the Fourier series it was given (sampled by the cycle itself), and a fit of that very run
 // gives back the arm it ran on (noise-free) — the whole path of motion-ident simulate.
 #include <gtest/gtest.h>
 
@@ -95,7 +95,7 @@ TEST(CycleRun, RecordsEveryCycleAndFollowsTheExcitation) {
     EXPECT_GT(e_rad, 0.5 * bound);
     EXPECT_LT(e_rad, 1.2 * bound);
   }
-  // The reference passes the series' samples at the waypoint times.
+  // The reference joins the series at its start (the move's goal) and is the series from there.
   control::JointVector q, qd, qdd;
   e.sample(0.0, q, qd, qdd);
   bool at_start = false;

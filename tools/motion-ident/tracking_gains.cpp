@@ -1,0 +1,103 @@
+#include "tools/motion-ident/tracking_gains.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "control/models/chain_dynamics.hpp"
+
+namespace motion::ident_tool {
+
+namespace {
+
+/// S(d) = |d|² I − d dᵀ: the parallel-axis term of a unit mass at d.
+control::Mat3 parallel_axis(const control::Vec3& d) {
+  return d.squaredNorm() * control::Mat3::Identity() - d * d.transpose();
+}
+
+}  // namespace
+
+control::ChainModel with_payload(const control::ChainModel& model, const PayloadBound& p) {
+  std::vector<control::ChainJointSpec> specs;
+  for (Eigen::Index i = 0; i < model.dof(); ++i) specs.push_back(model.spec(i));
+  control::LinkInertia& link = specs.back().link;
+  const double m = link.mass_kg + p.mass_kg;
+  const control::Vec3 at = p.offset_m * model.axis(model.dof() - 1);
+  const control::Vec3 com = (link.mass_kg * link.com_m + p.mass_kg * at) / m;
+  const control::Mat3 payload_inertia = 0.4 * p.mass_kg * p.radius_m * p.radius_m * control::Mat3::Identity();
+  link.inertia_kgm2 = link.inertia_kgm2 + link.mass_kg * parallel_axis(link.com_m - com) + payload_inertia +
+                      p.mass_kg * parallel_axis(at - com);
+  link.mass_kg = m;
+  link.com_m = com;
+  return control::ChainModel(model.name() + "+payload", specs, model.gravity());
+}
+
+InertiaRange inertia_range(const control::ChainModel& model, const ident::FourierExcitation& e, const control::JointVector& rest,
+                           const PayloadBound& payload) {
+  if (!(payload.mass_kg >= 0.0) || !(payload.radius_m >= 0.0)) throw std::invalid_argument("payload bound: mass and radius ≥ 0");
+  const control::ChainModel loaded = with_payload(model, payload);
+  control::ChainDynamics dynamics(loaded);
+  const Eigen::Index n = model.dof();
+  InertiaRange range{control::JointVector::Constant(n, std::numeric_limits<double>::infinity()), control::JointVector::Zero(n)};
+  control::JointMatrix m;
+  control::JointVector q, qd, qdd, start;
+  e.sample(0.0, start, qd, qdd);
+  const auto take = [&](const control::JointVector& at) {
+    dynamics.mass_matrix(at, m);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      range.low[j] = std::min(range.low[j], m(j, j));
+      range.high[j] = std::max(range.high[j], m(j, j));
+    }
+  };
+  constexpr int kSamples = 400;
+  for (int k = 0; k < kSamples; ++k) {
+    e.sample(e.period_s * k / kSamples, q, qd, qdd);
+    take(q);
+    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
+  }
+  take(start);
+  return range;
+}
+
+control::JointVector unmodelled_torque_bound(const control::ChainModel& model, const ident::FourierExcitation& e,
+                                             const control::JointVector& rest, const PayloadBound& payload, double friction_fraction) {
+  const control::ChainModel loaded = with_payload(model, payload);
+  control::ChainDynamics with(loaded), without(model);
+  const Eigen::Index n = model.dof();
+  control::JointVector bound = control::JointVector::Zero(n), g1, g0, q, qd, qdd, start;
+  e.sample(0.0, start, qd, qdd);
+  const auto take = [&](const control::JointVector& at) {
+    with.gravity(at, g1);
+    without.gravity(at, g0);
+    bound = bound.cwiseMax((g1 - g0).cwiseAbs());
+  };
+  constexpr int kSamples = 400;
+  for (int k = 0; k < kSamples; ++k) {
+    e.sample(e.period_s * k / kSamples, q, qd, qdd);
+    take(q);
+    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
+  }
+  for (Eigen::Index j = 0; j < n; ++j) bound[j] += friction_fraction * model.spec(j).effort_limit;
+  return bound;
+}
+
+std::array<control::PidAxisGains, control::kMaxJoints> triple_pole_gains(const control::JointVector& j_kgm2, double wn) {
+  if (!(wn > 0.0)) throw std::invalid_argument("tracking gains: ωn > 0");
+  std::array<control::PidAxisGains, control::kMaxJoints> gains{};
+  for (Eigen::Index i = 0; i < j_kgm2.size(); ++i) {
+    const double j = j_kgm2[i];
+    if (!(j > 0.0)) throw std::invalid_argument("tracking gains: joint " + std::to_string(i + 1) + " drives no inertia");
+    control::PidAxisGains& g = gains[static_cast<std::size_t>(i)];
+    g.kp = 3.0 * j * wn * wn;
+    g.kd = 3.0 * j * wn;
+    g.ki = j * wn * wn * wn;
+  }
+  return gains;
+}
+
+double step_error_peak_rad(double d, double j, double wn) noexcept { return 2.0 * std::exp(-2.0) * d / (j * wn * wn); }
+
+}  // namespace motion::ident_tool
