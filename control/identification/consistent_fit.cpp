@@ -29,16 +29,21 @@ std::vector<Eigen::Index> positive_terms(const ParameterLayout& layout) {
 }
 
 /// Relative scale of each parameter for the prior: its prior value, with floors by kind so a
-/// zero prior (no friction given) still has a unit.
+/// zero prior (no friction given) still has a unit. An armature's floor is a link inertia's:
+/// where the data see only a sum (a base joint's Izz + its armature) the prior splits it in
+/// proportion to the scales, so a larger floor would hand the armature what belongs to the link.
 Eigen::VectorXd prior_scale(const ParameterLayout& layout, const Eigen::VectorXd& prior) {
   Eigen::VectorXd s(prior.size());
   for (Eigen::Index k = 0; k < prior.size(); ++k) {
-    double floor = 0.1;  // N m, N m s/rad, kg m² for joint terms
+    double floor = 0.1;  // N m, N m s/rad for friction terms
     if (k < layout.dof() * kInertialPerLink) {
       const int kind = static_cast<int>(k % kInertialPerLink);
       floor = kind == 0 ? 0.1 : kind <= 3 ? 0.01 : 1e-3;  // kg, kg m, kg m²
     }
     s[k] = std::max(std::abs(prior[k]), floor);
+  }
+  for (Eigen::Index j = 0; j < layout.dof(); ++j) {
+    if (const Eigen::Index k = layout.term(j, JointTerm::kArmature); k >= 0) s[k] = std::max(std::abs(prior[k]), 1e-3);
   }
   return s;
 }

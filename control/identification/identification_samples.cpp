@@ -8,6 +8,10 @@
 
 namespace motion::ident {
 
+double cutoff_for(const SampleOptions& o, double period_s) {
+  return o.cutoff_hz > 0.0 ? o.cutoff_hz : 0.4 / (period_s * std::max(o.decimation, 1));
+}
+
 namespace {
 
 struct Segment {
@@ -39,10 +43,11 @@ IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o
     throw std::invalid_argument("recording: columns of different lengths");
   }
   if (o.decimation < 1) throw std::invalid_argument("samples: decimation must be at least 1");
-  const ZeroPhaseLowPass filter(o.cutoff_hz, 1.0 / r.period_s);
+  const ZeroPhaseLowPass filter(cutoff_for(o, r.period_s), 1.0 / r.period_s);
   const Eigen::Index edge = filter.settling_samples();
 
   report = SampleReport{};
+  report.cutoff_hz = cutoff_for(o, r.period_s);
   std::vector<Segment> segments;
   Eigen::Index start = -1;
   const auto close = [&](Eigen::Index end) {

@@ -18,9 +18,17 @@ struct IdentificationSamples {
 };
 
 struct SampleOptions {
-  double cutoff_hz = 15.0;  ///< zero-phase low-pass on positions and torques alike
+  /// Zero-phase low-pass on positions and torques alike; 0 = cutoff_for(), derived from the rate.
+  double cutoff_hz = 0.0;
   int decimation = 10;      ///< every k-th filtered sample enters the fit
 };
+
+/// The low-pass cutoff the samples use at `period_s`: the given one, else 0.4 / (period ·
+/// decimation), 80 % of the Nyquist frequency of the decimated samples — as high as the filter
+/// can go while what survives decimation does not alias. (Lower cutoffs bias the fit: the
+/// regressor is nonlinear in q and q̇, so filtering does not commute with it, and the torque of a
+/// stiff excitation loop has content well above the excitation's own harmonics.)
+double cutoff_for(const SampleOptions& options, double period_s);
 
 /// What preparing the samples found in the recording.
 struct SampleReport {
@@ -28,6 +36,7 @@ struct SampleReport {
   std::size_t disabled_rows = 0;          ///< rows where a drive was not enabled (not used)
   std::size_t segments = 0;               ///< runs of consecutive usable cycles long enough to filter
   std::size_t short_segments = 0;         ///< runs too short to filter (dropped)
+  double cutoff_hz = 0.0;                 ///< the low-pass used (cutoff_for)
 };
 
 /// Velocities and accelerations by zero-phase filtering of the recorded positions and central

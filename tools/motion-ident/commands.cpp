@@ -59,8 +59,9 @@ std::string sibling(const std::string& path, const std::string& suffix) {
 
 void print_samples(const ident::Identification& id) {
   const ident::SampleReport& r = id.sample_report;
-  std::printf("samples: %lld states from %zu runs of usable cycles (%zu too short, %zu rows disabled)\n",
-              static_cast<long long>(id.samples.rows()), r.segments, r.short_segments, r.disabled_rows);
+  std::printf("samples: %lld states from %zu runs of usable cycles (%zu too short, %zu rows disabled), zero-phase "
+              "low-pass at %.4g Hz\n",
+              static_cast<long long>(id.samples.rows()), r.segments, r.short_segments, r.disabled_rows, r.cutoff_hz);
   if (!r.nan_cycles.empty()) {
     std::printf("non-finite samples in %zu cycles, left out:", r.nan_cycles.size());
     for (std::size_t k = 0; k < r.nan_cycles.size() && k < 20; ++k) std::printf(" %llu", static_cast<unsigned long long>(r.nan_cycles[k]));

@@ -15,7 +15,7 @@ struct CommonOptions {
   std::string out;         ///< ID.urdf
   double stribeck_velocity_rad_s = 0.0;  ///< > 0: try a Stribeck term where the data excite it
   bool armature = true;
-  double cutoff_hz = 15.0;
+  double cutoff_hz = 0.0;  ///< 0 = ident::cutoff_for()
   int decimation = 10;
   double max_condition = 1e3;
 };

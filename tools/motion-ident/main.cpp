@@ -16,7 +16,7 @@ void add_common(CLI::App& app, motion::ident_tool::CommonOptions& c) {
   app.add_option("--out", c.out, "identified URDF to write")->required();
   app.add_option("--stribeck", c.stribeck_velocity_rad_s, "Stribeck velocity (rad/s): fit a Stribeck term where the data excite it");
   app.add_flag("!--no-armature", c.armature, "do not identify armatures (URDF cannot hold them)");
-  app.add_option("--cutoff", c.cutoff_hz, "zero-phase low-pass on positions and torques (Hz)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--cutoff", c.cutoff_hz, "zero-phase low-pass on positions and torques (Hz); default 0.4 x sample rate / decimation")->check(CLI::NonNegativeNumber);
   app.add_option("--decimation", c.decimation, "every k-th filtered sample enters the fit")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--max-condition", c.max_condition, "refuse data whose regressor is worse conditioned")->capture_default_str();
 }

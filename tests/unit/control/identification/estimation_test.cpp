@@ -111,7 +111,7 @@ TEST(PrepareSamples, NanCyclesAreReportedAndNeverEnterTheFit) {
   EXPECT_EQ(report.segments, 3u);
   EXPECT_TRUE(s.q.allFinite() && s.qd.allFinite() && s.qdd.allFinite() && s.tau.allFinite());
   // No sample within a filter's settling time of a bad cycle.
-  const Eigen::Index edge = ZeroPhaseLowPass(SampleOptions{}.cutoff_hz, 1000.0).settling_samples();
+  const Eigen::Index edge = ZeroPhaseLowPass(cutoff_for(SampleOptions{}, 1e-3), 1000.0).settling_samples();
   for (std::uint64_t c : s.cycle) {
     for (std::uint64_t bad : report.nan_cycles) {
       EXPECT_GE(c > bad ? c - bad : bad - c, static_cast<std::uint64_t>(edge));
