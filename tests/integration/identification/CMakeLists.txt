@@ -1,7 +1,6 @@
 # motion-ident's tool side: the recording format (cross-checked with motionctl's own writer),
 # runs of the excitation through the daemon's cycle, and the study with its bounds.
-# Labelled study, not integration, until its runs are verified on this tree (see docs/identification.md).
-motion_test(motion_ident_test LABELS study
+motion_test(motion_ident_test LABELS integration
   SOURCES record_csv_test.cpp cycle_run_test.cpp ${PROJECT_SOURCE_DIR}/tools/motionctl/recording.cpp
   LIBS motion_ident_tool)
 target_compile_definitions(motion_ident_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
@@ -15,11 +14,9 @@ add_test(NAME motion_ident_study_noise_free
   COMMAND motion-ident ${ident_study_args} --noise none --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf)
 add_test(NAME motion_ident_study_realistic
   COMMAND motion-ident ${ident_study_args} --noise realistic --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
-# Disabled, and shown so by ctest, until they pass. The excitation now runs through the cycle as
-# the series itself (an excitation command) under a law sized for a payload bound; noise-free the
-# run completes, but the consistent fit from the nominal prior stalls thousands of sigma from the
-# (accurate) least-squares estimate at a degenerate link, which the URDF check refuses; with
-# realistic noise the excitation run's PID stops on a wrist's velocity limit (docs/identification.md).
-# Each run takes a few seconds to the fit; the timeout leaves room for the whole study.
-set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300
-  DISABLED TRUE)
+# Each run takes a few seconds; the timeout leaves room for the whole study. The realistic run is
+# disabled, and shown so by ctest, until it passes: its excitation run's PID, sized without the
+# bus's one-cycle delay, stops on a wrist's velocity limit, and without the delay the torque noise
+# and bias leave the light wrist's rigid-body torque 20 % off (docs/identification.md).
+set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300)
+set_tests_properties(motion_ident_study_realistic PROPERTIES DISABLED TRUE)
