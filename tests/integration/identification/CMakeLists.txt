@@ -20,3 +20,12 @@ add_test(NAME motion_ident_study_realistic
 # and bias leave the light wrist's rigid-body torque 20 % off (docs/identification.md).
 set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300)
 set_tests_properties(motion_ident_study_realistic PROPERTIES DISABLED TRUE)
+set_tests_properties(motion_ident_study_noise_free PROPERTIES FIXTURES_SETUP ur5_identified)
+
+# The noise-free study's URDF as a group's model in the daemon's cycle.
+add_executable(identified_model_test identified_model_test.cpp)
+target_link_libraries(identified_model_test PRIVATE motion_daemon GTest::gtest GTest::gtest_main motion_warnings)
+target_compile_definitions(identified_model_test PRIVATE MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config"
+  MOTION_IDENTIFIED_URDF="${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf")
+add_test(NAME identified_model_tracks COMMAND identified_model_test)
+set_tests_properties(identified_model_tracks PROPERTIES LABELS study FIXTURES_REQUIRED ur5_identified TIMEOUT 120)
