@@ -10,9 +10,8 @@
 #include <string>
 
 #include "config/loader.hpp"
-#include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/config_checks.hpp"
-#include "rt/clock.hpp"
+#include "tests/integration/sim_run.hpp"
 #include "tests/unit/config/config_test_support.hpp"
 
 namespace motion {
@@ -21,31 +20,17 @@ namespace {
 using config::test::read_text;
 using config::test::replace_once;
 
-struct Outcome {
-  int following_error_faults = 0;
-  int other_faults = 0;
-  int first_fault_axis = -1;
-  double worst_rms_to_limit = 0.0;  ///< the largest axis RMS error over 0.1 × its limit
-};
+test::SimRun run(const std::string& yaml) {
+  return test::run_on_sim_clock(config::load_string(yaml, MOTION_EXAMPLES_DIR "/t.yaml", daemon::config_checks()), 6.0);
+}
 
-Outcome run(const std::string& yaml) {
+double worst_rms_to_limit(const std::string& yaml, const test::SimRun& r) {
   const config::Config cfg = config::load_string(yaml, MOTION_EXAMPLES_DIR "/t.yaml", daemon::config_checks());
-  auto cycle = daemon::build_motion_cycle(cfg);
-  cycle->activate();
-  rt::SimClock clock;
-  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 6.0), *cycle);
-  loop.run();
-  Outcome r;
-  rt::Event e;
-  while (cycle->events().pop(e)) {
-    if (e.severity != rt::Severity::kFault) continue;
-    ++(e.code == rt::EventCode::kFollowingError ? r.following_error_faults : r.other_faults);
-    if (r.first_fault_axis < 0) r.first_fault_axis = e.axis;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.rms_rad.size(); ++i) {
+    worst = std::max(worst, r.rms_rad[i] / (0.1 * cfg.axes[i].following_error_limit_rad));
   }
-  for (std::size_t i = 0; i < cfg.groups[0].axes.size(); ++i) {
-    r.worst_rms_to_limit = std::max(r.worst_rms_to_limit, cycle->group(0).rms_error(i) / (0.1 * cfg.axes[i].following_error_limit_rad));
-  }
-  return r;
+  return worst;
 }
 
 // The example on the loaded arm. Friction feedforward stays on: without a model of its own the
@@ -57,17 +42,16 @@ std::string loaded_arm() {
 }
 
 TEST(ModelMismatch, ComputedTorqueOnTheDataSheetModelLosesTheLoadedWrist) {
-  const Outcome r = run(replace_once(loaded_arm(), "    law: ctc\n", "    law: ctc\n    model: ../robots/ur5.urdf\n"));
+  const test::SimRun r = run(replace_once(loaded_arm(), "    law: ctc\n", "    law: ctc\n    model: ../robots/ur5.urdf\n"));
   EXPECT_GE(r.following_error_faults, 1);
-  EXPECT_EQ(r.other_faults, 0);
+  EXPECT_EQ(r.faults, r.following_error_faults);
   EXPECT_GE(r.first_fault_axis, 3) << "a wrist axis (3, 4, 5) stops the group";
 }
 
 TEST(ModelMismatch, ComputedTorqueOnThePlantsOwnFileTracks) {
-  const Outcome r = run(loaded_arm());
-  EXPECT_EQ(r.following_error_faults, 0);
-  EXPECT_EQ(r.other_faults, 0);
-  EXPECT_LT(r.worst_rms_to_limit, 1.0);
+  const test::SimRun r = run(loaded_arm());
+  EXPECT_EQ(r.faults, 0);
+  EXPECT_LT(worst_rms_to_limit(loaded_arm(), r), 1.0);
 }
 
 }  // namespace

@@ -10,9 +10,8 @@
 
 #include "config/loader.hpp"
 #include "control/io/urdf_loader.hpp"
-#include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/config_checks.hpp"
-#include "rt/clock.hpp"
+#include "tests/integration/sim_run.hpp"
 #include "tests/unit/config/config_test_support.hpp"
 
 namespace motion {
@@ -21,12 +20,7 @@ namespace {
 using config::test::read_text;
 using config::test::replace_once;
 
-struct Tracking {
-  int faults = 0;
-  std::vector<double> rms_rad;
-};
-
-Tracking run_with_model(const std::string& model) {
+test::SimRun run_with_model(const std::string& model) {
   std::string yaml = read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ur5_ctc.yaml");
   yaml = replace_once(yaml, "robot: ../robots/ur5.urdf", "robot: ../robots/ur5_loaded.urdf");
   yaml = replace_once(yaml, "    law: ctc\n", "    law: ctc\n    model: " + model + "\n");
@@ -38,23 +32,14 @@ Tracking run_with_model(const std::string& model) {
     f.coulomb_nm = truth.spec(i).friction.coulomb_nm;
     f.viscous_nm_s = truth.spec(i).friction.viscous_nm_s;
   }
-  auto cycle = daemon::build_motion_cycle(cfg);
-  cycle->activate();
-  rt::SimClock clock;
-  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 6.0), *cycle);
-  loop.run();
-  Tracking t;
-  rt::Event e;
-  while (cycle->events().pop(e)) t.faults += e.severity == rt::Severity::kFault ? 1 : 0;
-  for (std::size_t i = 0; i < cfg.groups[0].axes.size(); ++i) t.rms_rad.push_back(cycle->group(0).rms_error(i));
-  return t;
+  return test::run_on_sim_clock(cfg, 6.0);
 }
 
 TEST(IdentifiedModel, ComputedTorqueTracksTheLoadedArmAsOnTheTruth) {
   ASSERT_TRUE(std::filesystem::exists(MOTION_IDENTIFIED_URDF)) << "run by ctest after motion_ident_study_noise_free";
-  const Tracking identified = run_with_model(MOTION_IDENTIFIED_URDF);
-  const Tracking truth = run_with_model("../robots/ur5_loaded.urdf");
-  const Tracking nominal = run_with_model("../robots/ur5.urdf");
+  const test::SimRun identified = run_with_model(MOTION_IDENTIFIED_URDF);
+  const test::SimRun truth = run_with_model("../robots/ur5_loaded.urdf");
+  const test::SimRun nominal = run_with_model("../robots/ur5.urdf");
   EXPECT_EQ(truth.faults, 0);
   EXPECT_EQ(identified.faults, 0);
   EXPECT_GE(nominal.faults, 1) << "the data sheet's model must lose the loaded wrist";
