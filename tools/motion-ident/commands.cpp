@@ -169,6 +169,10 @@ int run_simulate(const SimulateOptions& o) {
   // inertia bound (the nominal arm carrying the payload bound), the nominal model's gravity and
   // inertia diagonal as feedforward.
   setup.law = Law::kPid;
+  // The group's velocity estimate (GroupParams' default), and the phase the delay may take from
+  // the fastest derivative mode (about 17°).
+  constexpr double kVelocityFilterHz = 150.0;
+  constexpr double kDelayPhaseRad = 0.3;
   const auto size_law = [&](const ident::FourierExcitation& e, MachineSetup& s, bool report) {
     const InertiaRange inertia = inertia_range(nominal, e, control::JointVector::Zero(n), o.payload);
     s.pid_gains = triple_pole_gains(inertia.low, o.tracking_natural_frequency_rad_s);
@@ -179,6 +183,16 @@ int run_simulate(const SimulateOptions& o) {
       s.following_error_rad[static_cast<std::size_t>(j)] = step_error_peak_rad(d[j], inertia.low[j], o.tracking_natural_frequency_rad_s);
     }
     if (!report) return;
+    // What the per-joint rule does not see: the coupled arm's fastest derivative mode on the
+    // lightest arm (no payload), against the feedback's delay.
+    const double speed = derivative_speed_ratio(nominal, e, control::JointVector::Zero(n), inertia.low);
+    const double period_s = static_cast<double>(s.period_ns) * 1e-9;
+    const double delay_s = (bus_delay_cycles(o.noise) + 0.5) * period_s + 1.0 / (2.0 * M_PI * kVelocityFilterHz);
+    const double wn_max = delay_limited_natural_frequency(speed, delay_s, kDelayPhaseRad);
+    std::printf("derivative loop: fastest coupled mode %.3g x 3 wn on the arm without payload; feedback delay %.3g ms allows wn "
+                "<= %.3g rad/s at %.2g rad of phase%s\n",
+                speed, 1e3 * delay_s, wn_max, kDelayPhaseRad,
+                o.tracking_natural_frequency_rad_s > wn_max ? " (exceeded: the run may oscillate)" : "");
     std::printf("excitation runs' law: PID, triple pole at -%.3g rad/s on each joint's smallest inertia J along the run (nominal "
                 "model with a %.3g kg payload of radius %.3g m), nominal gravity and inertia-diagonal feedforward\n",
                 o.tracking_natural_frequency_rad_s, o.payload.mass_kg, o.payload.radius_m);

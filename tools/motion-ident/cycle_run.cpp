@@ -51,7 +51,7 @@ std::unique_ptr<drivers::Bus> make_bus(const MachineSetup& s, CycleRun& run) {
       errors.torque_bias_nm[i] = sign * s.bias_fraction * a.rated_torque_nm;
     }
   }
-  errors.delay_cycles = s.noise == Noise::kRealistic ? 1 : 0;
+  errors.delay_cycles = bus_delay_cycles(s.noise);
   run.torque_bias_nm = errors.torque_bias_nm;
   auto sim = std::make_unique<drivers::SimBus>(p, std::make_unique<control::ChainPlant>(plant, friction_of(plant)));
   return std::make_unique<SensedBus>(std::move(sim), errors);

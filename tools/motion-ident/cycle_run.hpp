@@ -20,6 +20,10 @@ namespace motion::ident_tool {
 /// of bus delay.
 enum class Noise : std::uint8_t { kNone, kRealistic };
 
+/// Whole cycles between a drive's sample and the master's receipt: one on a realistic bus (the
+/// inputs latched at the previous cycle's SYNC), none on the exact machine.
+constexpr int bus_delay_cycles(Noise noise) noexcept { return noise == Noise::kRealistic ? 1 : 0; }
+
 /// The group's law in a run: computed torque on `model` (Kp = ωn², Kd = 2ζωn, in acceleration
 /// units, so as good as the model's inertia), or independent-joint PID in torque units with
 /// `model`'s gravity and inertia-diagonal feedforward (tracking_gains.hpp), which does not lean on

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "control/models/chain_dynamics.hpp"
 
 namespace motion::ident_tool {
@@ -96,6 +98,34 @@ std::array<control::PidAxisGains, control::kMaxJoints> triple_pole_gains(const c
     g.ki = j * wn * wn * wn;
   }
   return gains;
+}
+
+double derivative_speed_ratio(const control::ChainModel& model, const ident::FourierExcitation& e,
+                              const control::JointVector& rest, const control::JointVector& j_kgm2) {
+  control::ChainDynamics dynamics(model);
+  const Eigen::Index n = model.dof();
+  const Eigen::MatrixXd d = j_kgm2.asDiagonal();
+  control::JointMatrix m;
+  control::JointVector q, qd, qdd, start;
+  e.sample(0.0, start, qd, qdd);
+  double ratio = 0.0;
+  const auto take = [&](const control::JointVector& at) {
+    dynamics.mass_matrix(at, m);
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(d, Eigen::MatrixXd(m.topLeftCorner(n, n)),
+                                                                        Eigen::EigenvaluesOnly);
+    ratio = std::max(ratio, eig.eigenvalues().maxCoeff());
+  };
+  constexpr int kSamples = 400;
+  for (int k = 0; k < kSamples; ++k) {
+    e.sample(e.period_s * k / kSamples, q, qd, qdd);
+    take(q);
+    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
+  }
+  return ratio;
+}
+
+double delay_limited_natural_frequency(double s, double delay_s, double phase_rad) noexcept {
+  return phase_rad / (3.0 * s * delay_s);
 }
 
 double step_error_peak_rad(double d, double j, double wn) noexcept { return 2.0 * std::exp(-2.0) * d / (j * wn * wn); }

@@ -48,6 +48,18 @@ control::JointVector unmodelled_torque_bound(const control::ChainModel& model, c
 std::array<control::PidAxisGains, control::kMaxJoints> triple_pole_gains(const control::JointVector& inertia_kgm2,
                                                                          double natural_frequency_rad_s);
 
+/// How much faster than its designed 3 ωn the gains' derivative loop can run along the run,
+/// counting the coupling the per-joint rule ignores: s = max over the run's states of the largest
+/// λ of diag(J) v = λ M(q) v, for the lightest arm the run may meet (`model` as it is, without a
+/// payload; the truth only adds mass). With Kd = 3 ωn diag(J), the fastest mode of M⁻¹Kd is 3 ωn s.
+double derivative_speed_ratio(const control::ChainModel& model, const ident::FourierExcitation& excitation,
+                              const control::JointVector& rest, const control::JointVector& inertia_kgm2);
+
+/// The largest ωn that keeps the fastest derivative mode's phase lost to the loop's delay within
+/// `phase_rad`: 3 ωn s τ ≤ φ, so ωn ≤ φ / (3 s τ). τ is the feedback's whole delay: the bus's
+/// cycles, half a cycle of the torque's hold, and the velocity filter's group delay.
+double delay_limited_natural_frequency(double speed_ratio, double delay_s, double phase_rad) noexcept;
+
 /// The peak following error the rule above predicts for a step of `torque_step_nm` on a joint
 /// of inertia J: 2 e⁻² d / (J ωn²).
 double step_error_peak_rad(double torque_step_nm, double inertia_kgm2, double natural_frequency_rad_s) noexcept;

@@ -1,7 +1,7 @@
 # motion-ident's tool side: the recording format (cross-checked with motionctl's own writer),
 # runs of the excitation through the daemon's cycle, and the study with its bounds.
 motion_test(motion_ident_test LABELS integration
-  SOURCES record_csv_test.cpp cycle_run_test.cpp ${PROJECT_SOURCE_DIR}/tools/motionctl/recording.cpp
+  SOURCES record_csv_test.cpp cycle_run_test.cpp tracking_gains_test.cpp ${PROJECT_SOURCE_DIR}/tools/motionctl/recording.cpp
   LIBS motion_ident_tool)
 target_compile_definitions(motion_ident_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
