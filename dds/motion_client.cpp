@@ -183,7 +183,14 @@ bool MotionClient::wait_for_daemon(rt::Nanos timeout) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(timeout);
   std::unique_lock<std::mutex> lock(impl_->mutex);
   for (;;) {
-    if (impl_->stats && impl_->command_matched()) return true;
+    const bool have_stats = impl_->stats.has_value();
+    // Never into DDS with our mutex held: a reader's listener holds the reader's own lock while
+    // it takes ours (on_reply), and the matched-status query takes that reader lock — the two
+    // orders deadlocked a client that waited while a reply arrived.
+    lock.unlock();
+    const bool matched = have_stats && impl_->command_matched();
+    lock.lock();
+    if (matched) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     // Matching is not signalled through `changed`, so poll it at a short interval.
     impl_->changed.wait_for(lock, std::chrono::milliseconds(20));

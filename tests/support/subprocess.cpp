@@ -76,11 +76,20 @@ BackgroundProcess::~BackgroundProcess() {
   }
 }
 
-int BackgroundProcess::terminate() {
+int BackgroundProcess::terminate(std::chrono::milliseconds grace) {
   if (pid_ <= 0) return -1;
   kill(pid_, SIGTERM);
   int status = 0;
-  waitpid(pid_, &status, 0);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  while (waitpid(pid_, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+      pid_ = -1;
+      return kHung;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   pid_ = -1;
   return code_of(status);
 }

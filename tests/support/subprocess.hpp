@@ -2,6 +2,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,11 @@ class BackgroundProcess {
   ~BackgroundProcess();  ///< SIGKILL if still running
   BackgroundProcess(const BackgroundProcess&) = delete;
   BackgroundProcess& operator=(const BackgroundProcess&) = delete;
-  /// Sends SIGTERM and waits; returns the exit code (128 + signal if killed).
-  int terminate();
+  /// Sends SIGTERM and waits at most `grace`; returns the exit code (128 + signal if killed), or
+  /// kHung after a SIGKILL when the process did not exit in time (a shutdown that hangs fails
+  /// its test with the process's log instead of stalling the whole run).
+  static constexpr int kHung = -2;
+  int terminate(std::chrono::milliseconds grace = std::chrono::seconds(20));
 
  private:
   pid_t pid_ = -1;

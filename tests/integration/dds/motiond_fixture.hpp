@@ -136,7 +136,9 @@ class RealMotiond : public ::testing::Test {
     client_.reset();
     client_participant_.reset();
     if (daemon_) {
-      EXPECT_EQ(daemon_->terminate(), 0) << daemon_log();
+      const int code = daemon_->terminate();
+      EXPECT_EQ(code, 0) << (code == test::BackgroundProcess::kHung ? "motiond did not exit within 20 s of SIGTERM\n" : "")
+                         << daemon_log();
       std::filesystem::remove(config_path_);
       if (!HasFailure()) std::filesystem::remove(log_path_);
     }
