@@ -1,8 +1,10 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "config/kinds.hpp"
@@ -92,6 +94,39 @@ struct AxisConfig {
   EthercatDriveConfig ethercat;             ///< the drive, when the axis is on an EtherCAT bus
 };
 
+/// A flat surface of a simulated bus's environment (a table, a wall) that the tool point
+/// touches: spring and damper along the normal, Coulomb friction across it.
+struct ContactPlaneConfig {
+  std::vector<double> point_m;                ///< [x, y, z], a point on the surface (base frame)
+  std::vector<double> normal{0.0, 0.0, 1.0};  ///< out of the material, towards free space
+  double stiffness_n_m = 0.0;                 ///< k_env > 0
+  double damping_n_s_m = 0.0;                 ///< ≥ 0
+  double friction_coefficient = 0.0;          ///< Coulomb μ ≥ 0
+  double friction_velocity_m_s = 1e-3;        ///< below this sliding speed friction grows linearly
+};
+
+/// A simulated 6-axis force/torque sensor at the flange (the chain's last link frame, the
+/// delta's platform): σ of white noise per component, bias, range, low-pass; seeded.
+struct ForceSensorConfig {
+  bool enabled = false;                               ///< environment.sensor given
+  std::vector<double> force_noise_n{0.0, 0.0, 0.0};   ///< σ per component, ≥ 0
+  std::vector<double> torque_noise_nm{0.0, 0.0, 0.0};
+  std::vector<double> force_bias_n{0.0, 0.0, 0.0};
+  std::vector<double> torque_bias_nm{0.0, 0.0, 0.0};
+  double force_range_n = 500.0;
+  double torque_range_nm = 50.0;
+  double cutoff_hz = 200.0;        ///< first-order low-pass, below the Nyquist frequency
+  std::int64_t seed = 1;
+  int tare_samples = 0;            ///< at start, the mean of this many readings becomes the zero; 0 = none
+};
+
+/// What a simulated bus's tool touches, and the sensor that feels it (plant chain or delta3).
+struct EnvironmentConfig {
+  bool enabled = false;  ///< environment given
+  std::vector<ContactPlaneConfig> planes;
+  ForceSensorConfig sensor;
+};
+
 struct BusConfig {
   std::string name;
   BackendKind backend = BackendKind::kSim;  ///< sim, canopen, ethercat
@@ -112,6 +147,7 @@ struct BusConfig {
   int substeps = 10;                  ///< RK4 steps per cycle
   std::int64_t sync_period_us = 0;    ///< SYNC period; default rt.period_us (one SYNC per cycle)
   std::vector<std::string> axes;      ///< axis names in process-image order
+  EnvironmentConfig environment;      ///< backend sim: surfaces and a force/torque sensor
 };
 
 struct PidGainsConfig {
@@ -156,16 +192,44 @@ struct AdaptiveCtcConfig {
   bool constant_bias = true;     ///< regressor: one constant torque bias per joint
 };
 
+/// The target impedance of one task axis, M_d x̃̈ + B_d x̃̇ + K_d x̃ = F_ext (translation axes in
+/// kg, N s/m, N/m; rotation axes in kg m², N m s/rad, N m/rad).
+struct ImpedanceAxisConfig {
+  bool given = false;
+  double inertia = 0.0;
+  double damping = 0.0;
+  double stiffness = 0.0;
+};
+
+/// Task axes of the impedance section, in the law's order.
+inline constexpr std::array<std::string_view, 6> kTaskAxisNames{"x", "y", "z", "rx", "ry", "rz"};
+
+/// Cartesian impedance of the group's tool (control/laws/impedance_params.hpp has the rules).
+struct ImpedanceConfig {
+  bool enabled = false;  ///< impedance given
+  std::array<ImpedanceAxisConfig, 6> axes{};  ///< x, y, z, rx, ry, rz: the robot's task axes each
+  WrenchSourceKind wrench = WrenchSourceKind::kSensor;  ///< sensor, none
+  double posture_frequency_rad_s = 5.0;
+  double posture_damping_ratio = 1.0;
+  double max_apparent_mass_kg = 100.0;
+  double characteristic_length_m = 0.5;
+  double force_bandwidth_rad_s = 2.0;
+  double force_offset_limit_m = 0.05;
+  double force_offset_rate_m_s = 0.01;
+  double gain_ramp_s = 0.2;
+};
+
 struct GroupConfig {
   std::string name;
   std::vector<std::string> axes;
-  LawKind law = LawKind::kPid;        ///< pid, ctc, robust_ctc, adaptive_ctc
+  LawKind law = LawKind::kPid;        ///< pid, ctc, robust_ctc, adaptive_ctc, impedance
   double velocity_filter_hz = 150.0;  ///< cut-off of the filtered-difference velocity estimate
   bool friction_feedforward = false;  ///< add the axes' friction model at the reference velocity
   PidConfig pid;
   CtcConfig ctc;
   RobustCtcConfig robust_ctc;
   AdaptiveCtcConfig adaptive_ctc;
+  ImpedanceConfig impedance;
 };
 
 /// How many gain sets (one per axis when complete) the group's config gives for `law`.
@@ -175,6 +239,7 @@ inline std::size_t gain_sets(const GroupConfig& group, LawKind law) {
     case LawKind::kCtc: return group.ctc.gains.size();
     case LawKind::kRobustCtc: return group.robust_ctc.gains.size();
     case LawKind::kAdaptiveCtc: return group.adaptive_ctc.gains.size();
+    case LawKind::kImpedance: return group.impedance.enabled ? group.axes.size() : 0;  // one section for all
   }
   return 0;
 }

@@ -42,6 +42,56 @@ std::string at(const std::string& base, std::size_t i) {
   return base + "[" + std::to_string(i) + "]";
 }
 
+void put_triple(Canonical& k, const std::string& key, const std::vector<double>& v) {
+  for (std::size_t j = 0; j < v.size(); ++j) k.put(at(key, j), v[j]);
+}
+
+void put_environment(Canonical& k, const std::string& p, const EnvironmentConfig& e) {
+  k.put(p + "planes.size", static_cast<std::int64_t>(e.planes.size()));
+  for (std::size_t j = 0; j < e.planes.size(); ++j) {
+    const ContactPlaneConfig& pl = e.planes[j];
+    const std::string q = at(p + "planes", j) + ".";
+    put_triple(k, q + "point_m", pl.point_m);
+    put_triple(k, q + "normal", pl.normal);
+    k.put(q + "stiffness_n_m", pl.stiffness_n_m);
+    k.put(q + "damping_n_s_m", pl.damping_n_s_m);
+    k.put(q + "friction_coefficient", pl.friction_coefficient);
+    k.put(q + "friction_velocity_m_s", pl.friction_velocity_m_s);
+  }
+  if (!e.sensor.enabled) return;
+  const ForceSensorConfig& s = e.sensor;
+  const std::string q = p + "sensor.";
+  put_triple(k, q + "force_noise_n", s.force_noise_n);
+  put_triple(k, q + "torque_noise_nm", s.torque_noise_nm);
+  put_triple(k, q + "force_bias_n", s.force_bias_n);
+  put_triple(k, q + "torque_bias_nm", s.torque_bias_nm);
+  k.put(q + "force_range_n", s.force_range_n);
+  k.put(q + "torque_range_nm", s.torque_range_nm);
+  k.put(q + "cutoff_hz", s.cutoff_hz);
+  k.put(q + "seed", s.seed);
+  k.put(q + "tare_samples", s.tare_samples);
+}
+
+void put_impedance(Canonical& k, const std::string& p, const ImpedanceConfig& c) {
+  for (std::size_t j = 0; j < kTaskAxisNames.size(); ++j) {
+    const ImpedanceAxisConfig& a = c.axes[j];
+    if (!a.given) continue;
+    const std::string q = p + std::string(kTaskAxisNames[j]) + ".";
+    k.put(q + "inertia", a.inertia);
+    k.put(q + "damping", a.damping);
+    k.put(q + "stiffness", a.stiffness);
+  }
+  k.put_word(p + "wrench", c.wrench);
+  k.put(p + "posture_frequency_rad_s", c.posture_frequency_rad_s);
+  k.put(p + "posture_damping_ratio", c.posture_damping_ratio);
+  k.put(p + "max_apparent_mass_kg", c.max_apparent_mass_kg);
+  k.put(p + "characteristic_length_m", c.characteristic_length_m);
+  k.put(p + "force_bandwidth_rad_s", c.force_bandwidth_rad_s);
+  k.put(p + "force_offset_limit_m", c.force_offset_limit_m);
+  k.put(p + "force_offset_rate_m_s", c.force_offset_rate_m_s);
+  k.put(p + "gain_ramp_s", c.gain_ramp_s);
+}
+
 }  // namespace
 
 std::uint64_t fnv1a_64(std::string_view bytes) noexcept {
@@ -145,6 +195,8 @@ std::string canonical_text(const Config& c) {
     k.put(p + "wkc_error_limit", b.wkc_error_limit);
     k.put(p + "watchdog_ms", b.watchdog_ms);
     k.put_names(p + "axes", b.axes);
+    // Only a bus with an environment states one, so the text of every other config is unchanged.
+    if (b.environment.enabled) put_environment(k, p + "environment.", b.environment);
   }
   k.put("groups.size", static_cast<std::int64_t>(c.groups.size()));
   for (std::size_t i = 0; i < c.groups.size(); ++i) {
@@ -186,6 +238,7 @@ std::string canonical_text(const Config& c) {
     k.put(p + "adaptive_ctc.adaptation_gain", g.adaptive_ctc.adaptation_gain);
     k.put(p + "adaptive_ctc.torque_scale", g.adaptive_ctc.torque_scale);
     k.put(p + "adaptive_ctc.constant_bias", g.adaptive_ctc.constant_bias);
+    if (g.impedance.enabled) put_impedance(k, p + "impedance.", g.impedance);
   }
   const DdsConfig& d = c.dds;
   k.put("dds.enabled", d.enabled);

@@ -38,6 +38,13 @@ enum class LawKind : std::uint8_t {
   kCtc,          ///< computed torque
   kRobustCtc,    ///< robust computed torque (Slotine–Li reference)
   kAdaptiveCtc,  ///< adaptive computed torque (Slotine–Li)
+  kImpedance,    ///< Cartesian impedance of the tool (task-space inverse dynamics)
+};
+
+/// Where the impedance law's external wrench comes from.
+enum class WrenchSourceKind : std::uint8_t {
+  kSensor,  ///< the bus's force/torque sensor: apparent inertia M_d, force targets possible
+  kNone,    ///< no sensor: the arm's own task inertia, passive form
 };
 
 /// CiA 402 cyclic synchronous modes (6060h).
@@ -73,10 +80,13 @@ inline constexpr std::array<Choice<PlantKind>, 4> kPlantChoices{{{PlantKind::kRi
                                                                  {PlantKind::kFlexible2Link, "flexible_2link"},
                                                                  {PlantKind::kChain, "chain"},
                                                                  {PlantKind::kDelta3, "delta3"}}};
-inline constexpr std::array<Choice<LawKind>, 4> kLawChoices{{{LawKind::kPid, "pid"},
+inline constexpr std::array<Choice<LawKind>, 5> kLawChoices{{{LawKind::kPid, "pid"},
                                                              {LawKind::kCtc, "ctc"},
                                                              {LawKind::kRobustCtc, "robust_ctc"},
-                                                             {LawKind::kAdaptiveCtc, "adaptive_ctc"}}};
+                                                             {LawKind::kAdaptiveCtc, "adaptive_ctc"},
+                                                             {LawKind::kImpedance, "impedance"}}};
+inline constexpr std::array<Choice<WrenchSourceKind>, 2> kWrenchSourceChoices{
+    {{WrenchSourceKind::kSensor, "sensor"}, {WrenchSourceKind::kNone, "none"}}};
 inline constexpr std::array<Choice<DriveMode>, 3> kDriveModeChoices{
     {{DriveMode::kCsp, "csp"}, {DriveMode::kCsv, "csv"}, {DriveMode::kCst, "cst"}}};
 inline constexpr std::array<Choice<AntiWindupKind>, 3> kAntiWindupChoices{{{AntiWindupKind::kNone, "none"},
@@ -91,6 +101,7 @@ constexpr std::span<const Choice<ClockKind>> choices_of(ClockKind) { return kClo
 constexpr std::span<const Choice<BackendKind>> choices_of(BackendKind) { return kBackendChoices; }
 constexpr std::span<const Choice<PlantKind>> choices_of(PlantKind) { return kPlantChoices; }
 constexpr std::span<const Choice<LawKind>> choices_of(LawKind) { return kLawChoices; }
+constexpr std::span<const Choice<WrenchSourceKind>> choices_of(WrenchSourceKind) { return kWrenchSourceChoices; }
 constexpr std::span<const Choice<DriveMode>> choices_of(DriveMode) { return kDriveModeChoices; }
 constexpr std::span<const Choice<AntiWindupKind>> choices_of(AntiWindupKind) { return kAntiWindupChoices; }
 constexpr std::span<const Choice<CircleTimeLaw>> choices_of(CircleTimeLaw) { return kCircleTimeLawChoices; }

@@ -15,6 +15,10 @@ namespace motion::config {
 //                             when law is pid: no gain is safe for every inertia
 //   program.group, program.waypoints
 //                             when the program is enabled (waypoints: unless it has a circle)
+//   groups[].impedance and each axis's inertia, damping, stiffness
+//                             when law is impedance: the target is the user's to state
+//   buses[].environment.planes[].point_m, stiffness_n_m
+//                             a surface has no default place or hardness
 //   program.circle.centre_m, radius_m, and duration_s (quintic) or speed_m_s and
 //   acceleration_m_s2 (trapezoid)
 //                             the path itself: nothing about it can be guessed
@@ -157,6 +161,47 @@ void read_axis(MapReader& m, AxisConfig& a) {
   }
 }
 
+Check<std::vector<double>> three_numbers();
+
+Check<std::vector<double>> three_non_negative() {
+  return [](const std::vector<double>& v) -> std::optional<std::string> {
+    if (auto why = three_numbers()(v)) return why;
+    for (double x : v) {
+      if (x < 0.0) return "must be >= 0 each, got " + format_number(x);
+    }
+    return std::nullopt;
+  };
+}
+
+void read_contact_plane(MapReader& m, ContactPlaneConfig& p) {
+  m.required("point_m", p.point_m, three_numbers());
+  m.optional("normal", p.normal, three_numbers());
+  m.required("stiffness_n_m", p.stiffness_n_m, positive());
+  m.optional("damping_n_s_m", p.damping_n_s_m, non_negative());
+  m.optional("friction_coefficient", p.friction_coefficient, non_negative());
+  m.optional("friction_velocity_m_s", p.friction_velocity_m_s, positive());
+}
+
+void read_force_sensor(MapReader& m, ForceSensorConfig& s) {
+  s.enabled = true;
+  m.optional("force_noise_n", s.force_noise_n, three_non_negative());
+  m.optional("torque_noise_nm", s.torque_noise_nm, three_non_negative());
+  m.optional("force_bias_n", s.force_bias_n, three_numbers());
+  m.optional("torque_bias_nm", s.torque_bias_nm, three_numbers());
+  m.optional("force_range_n", s.force_range_n, positive());
+  m.optional("torque_range_nm", s.torque_range_nm, positive());
+  m.optional("cutoff_hz", s.cutoff_hz, positive());
+  m.optional("seed", s.seed, at_least<std::int64_t>(0));
+  m.optional("tare_samples", s.tare_samples, in_range(0, 100000));
+}
+
+void read_environment(MapReader& m, EnvironmentConfig& e) {
+  e.enabled = true;
+  m.list(
+      "planes", Need::kOptional, [&e](MapReader& item, std::size_t) { read_contact_plane(item, e.planes.emplace_back()); });
+  m.map("sensor", Need::kOptional, [&e](MapReader& s) { read_force_sensor(s, e.sensor); });
+}
+
 void read_bus(MapReader& m, BusConfig& b) {
   m.required("name", b.name, non_empty());
   read_choice(m, "backend", Need::kOptional, b.backend);
@@ -177,6 +222,7 @@ void read_bus(MapReader& m, BusConfig& b) {
   m.optional("wkc_error_limit", b.wkc_error_limit, in_range(1, 1000));
   m.optional("watchdog_ms", b.watchdog_ms, in_range(1.0, 10000.0));
   m.required("axes", b.axes, min_items<std::string>(1));
+  m.map("environment", Need::kOptional, [&b](MapReader& e) { read_environment(e, b.environment); });
 }
 
 void read_gains(MapReader& m, PidGainsConfig& g) {
@@ -229,6 +275,31 @@ void read_adaptive_ctc(MapReader& m, AdaptiveCtcConfig& c) {
   m.optional("constant_bias", c.constant_bias);
 }
 
+void read_impedance_axis(MapReader& m, ImpedanceAxisConfig& a) {
+  a.given = true;
+  m.required("inertia", a.inertia, positive());
+  m.required("damping", a.damping, positive());
+  m.required("stiffness", a.stiffness, positive());
+}
+
+// The task axes the robot has, and the discrete-time rule at the period, are the daemon's
+// check (daemon/assembly/impedance_checks.cpp): they need the robot and the law.
+void read_impedance(MapReader& m, ImpedanceConfig& c) {
+  c.enabled = true;
+  for (std::size_t i = 0; i < kTaskAxisNames.size(); ++i) {
+    m.map(kTaskAxisNames[i], Need::kOptional, [&c, i](MapReader& a) { read_impedance_axis(a, c.axes[i]); });
+  }
+  read_choice(m, "wrench", Need::kOptional, c.wrench);
+  m.optional("posture_frequency_rad_s", c.posture_frequency_rad_s, non_negative());
+  m.optional("posture_damping_ratio", c.posture_damping_ratio, non_negative());
+  m.optional("max_apparent_mass_kg", c.max_apparent_mass_kg, positive());
+  m.optional("characteristic_length_m", c.characteristic_length_m, positive());
+  m.optional("force_bandwidth_rad_s", c.force_bandwidth_rad_s, positive());
+  m.optional("force_offset_limit_m", c.force_offset_limit_m, positive());
+  m.optional("force_offset_rate_m_s", c.force_offset_rate_m_s, positive());
+  m.optional("gain_ramp_s", c.gain_ramp_s, positive());
+}
+
 void read_group(MapReader& m, GroupConfig& g) {
   m.required("name", g.name, non_empty());
   m.required("axes", g.axes, min_items<std::string>(1));
@@ -240,6 +311,7 @@ void read_group(MapReader& m, GroupConfig& g) {
   m.map("ctc", need(LawKind::kCtc), [&g](MapReader& c) { read_ctc(c, g.ctc); });
   m.map("robust_ctc", need(LawKind::kRobustCtc), [&g](MapReader& c) { read_robust_ctc(c, g.robust_ctc); });
   m.map("adaptive_ctc", need(LawKind::kAdaptiveCtc), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
+  m.map("impedance", need(LawKind::kImpedance), [&g](MapReader& c) { read_impedance(c, g.impedance); });
 }
 
 Check<std::vector<double>> three_numbers() {

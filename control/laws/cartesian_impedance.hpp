@@ -114,6 +114,8 @@ class CartesianImpedance final : public Controller {
   void clear_force_target(Eigen::Index axis) noexcept;
 
   const ImpedanceTelemetry& telemetry() const noexcept { return telemetry_; }
+  /// The force loop: which axes regulate a force, to what target, with what offset.
+  const ForceLoop& force_loop() const noexcept { return force_; }
   const ImpedanceConfig& config() const noexcept { return config_; }
 
  private:

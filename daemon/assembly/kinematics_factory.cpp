@@ -1,6 +1,7 @@
 #include "daemon/assembly/kinematics_factory.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "control/kinematics/delta3_kinematics.hpp"
 #include "control/kinematics/serial_kinematics.hpp"
@@ -19,10 +20,10 @@ const config::BusConfig* robot_bus(const config::Config& c, const config::GroupC
 }
 
 std::unique_ptr<control::Kinematics> chain_kinematics(const config::Config& c, const config::GroupConfig& g,
-                                                      const config::BusConfig& b) {
+                                                      const config::BusConfig& b, Eigen::Index task_dim = 3) {
   const control::ChainModel chain = load_robot(c, b);
   control::SerialKinematicsConfig k;
-  k.task_dim = 3;
+  k.task_dim = task_dim;
   const auto n = static_cast<Eigen::Index>(g.axes.size());
   k.lower_limit.resize(n);
   k.upper_limit.resize(n);
@@ -46,6 +47,30 @@ std::unique_ptr<control::Kinematics> group_kinematics(const config::Config& c, c
   switch (b->plant) {
     case config::PlantKind::kDelta3: return std::make_unique<control::Delta3Kinematics>(load_delta3(c, *b).geometry);
     case config::PlantKind::kChain: return chain_kinematics(c, g, *b);
+    case config::PlantKind::kRigid2Link:
+    case config::PlantKind::kFlexible2Link: break;
+  }
+  return nullptr;
+}
+
+std::unique_ptr<control::Kinematics> task_kinematics(const config::Config& c, const config::GroupConfig& g) {
+  const config::BusConfig* b = robot_bus(c, g);
+  if (b != nullptr && b->plant == config::PlantKind::kChain) return chain_kinematics(c, g, *b, 6);
+  return group_kinematics(c, g);
+}
+
+std::unique_ptr<control::Kinematics> plant_tool_kinematics(const config::Config& c, const config::BusConfig& b) {
+  switch (b.plant) {
+    case config::PlantKind::kDelta3: return std::make_unique<control::Delta3Kinematics>(load_delta3(c, b).geometry);
+    case config::PlantKind::kChain: {
+      control::SerialKinematicsConfig k;
+      k.task_dim = 6;
+      try {
+        return std::make_unique<control::SerialKinematics>(load_robot(c, b), k);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error("bus '" + b.name + "': robot '" + b.robot + "': kinematics: " + e.what());
+      }
+    }
     case config::PlantKind::kRigid2Link:
     case config::PlantKind::kFlexible2Link: break;
   }

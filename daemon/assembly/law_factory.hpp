@@ -5,6 +5,7 @@
 
 #include "config/config.hpp"
 #include "control/laws/friction_feedforward.hpp"
+#include "control/laws/impedance_params.hpp"
 #include "control/models/dynamics_model.hpp"
 #include "daemon/cycle/law_bundle.hpp"
 
@@ -28,6 +29,16 @@ void make_pid_law(const config::GroupConfig& group, const LawInputs& in, LawBund
 void make_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
 void make_robust_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
 void make_adaptive_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+/// The Cartesian impedance in the group's task kinematics (kinematics_factory.hpp), which it
+/// keeps in `bundle.kinematics`; throws std::runtime_error when the group has none.
+void make_impedance_law(const config::Config& config, const config::GroupConfig& group, const LawInputs& in,
+                        LawBundle& bundle);
+
+/// The law's parameters from the group's `impedance` section for a task of `task_dim` axes at the
+/// configured period, with the axes' torque limits. Not validated (validate_impedance_config is
+/// the law's own check; the config check runs it at load).
+control::ImpedanceConfig impedance_config(const config::Config& config, const config::GroupConfig& group,
+                                          const LawInputs& in, Eigen::Index task_dim);
 
 /// The model a model-based law needs; throws std::runtime_error saying how to give one.
 control::DynamicsModel& required_model(const config::GroupConfig& group, config::LawKind law, LawBundle& bundle);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/laws/pid.hpp"
 #include "drivers/cia402/drive_state.hpp"
 
 namespace motion::daemon {
@@ -25,6 +24,7 @@ AxisGroup::AxisGroup(const GroupParams& params, LawBundle law)
   const Eigen::Index n = params_.dof;
   state_estimate_.resize(n);
   tau_.setZero(n);
+  measured_wrench_.setZero(control::kMaxTaskDim);
   torque_limit_.setZero(n);
   for (Eigen::Index i = 0; i < n; ++i) torque_limit_[i] = params_.limits[static_cast<std::size_t>(i)].torque_nm;
   pending_enable_ = params_.program.enabled && params_.program.auto_enable;
@@ -147,6 +147,11 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& event
     case GroupCommand::Type::kSetLaw:
       set_law(c, events);
       break;
+    case GroupCommand::Type::kImpedanceGains:
+    case GroupCommand::Type::kForceTarget:
+    case GroupCommand::Type::kForceClear:
+      impedance_command(c, events);
+      break;
     case GroupCommand::Type::kShutdown:
       pending_enable_ = false;
       if (state_ == GroupState::kFinished || state_ == GroupState::kShutdown) break;
@@ -189,34 +194,6 @@ void AxisGroup::motion_command(const GroupCommand& c, rt::EventSink& events) noe
   // A rejection says why: the group's state when the source is busy, −status when planning failed.
   if (result == CommandResult::kBusy) reject(c, static_cast<double>(state_), events);
   if (result == CommandResult::kPlanFailed) reject(c, -static_cast<double>(status), events);
-}
-
-void AxisGroup::set_law(const GroupCommand& c, rt::EventSink& events) noexcept {
-  if (state_ != GroupState::kDisabled || c.law_index >= laws_.size()) {
-    reject(c, static_cast<double>(state_), events);
-    return;
-  }
-  active_law_ = c.law_index;
-  law_ = laws_[active_law_].law.get();
-  law_->reset(state_estimate_);
-}
-
-void AxisGroup::set_gains(const GroupCommand& c, rt::EventSink& events) noexcept {
-  auto* pid = dynamic_cast<control::PidController*>(law_);  // no allocation; set-gains is PID's
-  if (pid == nullptr) {
-    reject(c, static_cast<double>(state_), events);
-    return;
-  }
-  control::PidConfig cfg = pid->config();
-  for (Eigen::Index i = 0; i < params_.dof; ++i) {
-    if ((c.axis_mask >> i) & 1u) {
-      cfg.axis[i].kp = c.gains.kp;
-      cfg.axis[i].ki = c.gains.ki;
-      cfg.axis[i].kd = c.gains.kd;
-      cfg.axis[i].kaw = c.gains.kaw;
-    }
-  }
-  if (!pid->set_gains(cfg)) reject(c, static_cast<double>(state_), events);
 }
 
 void AxisGroup::read_feedback() noexcept {
@@ -313,6 +290,7 @@ void AxisGroup::compute_torque(const rt::CycleTiming& timing, rt::EventSink& eve
     return;
   }
   const double dt = rt::to_seconds(timing.period_ns);
+  feed_law();
   const control::LawStatus status = law_->update(reference_.reference(), state_estimate_, dt, tau_);
   if (status == control::LawStatus::kNonFinite || !tau_.allFinite()) {
     tau_.setZero();
@@ -378,7 +356,7 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
   s.law = static_cast<std::uint8_t>(active_law_);
   s.source = reference_.source();
   s.tcp_valid = tcp_valid_;
-  for (int k = 0; k < 3; ++k) s.tcp_m[static_cast<std::size_t>(k)] = tcp_valid_ ? tcp_.position_m[k] : CycleSample::kNoTcp;
+  fill_tool_sample(s);
   for (Eigen::Index i = 0; i < params_.dof; ++i) {
     const auto a = static_cast<std::size_t>(i);
     s.position_rad[a] = state_estimate_.position[i];

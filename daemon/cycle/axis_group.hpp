@@ -54,6 +54,9 @@ class AxisGroup {
 
   /// Wires group axis `i` to its slots in a bus's process image. Set-up only.
   void bind(std::size_t i, const drivers::AxisFeedback* feedback, drivers::AxisCommand* command);
+  /// The force/torque sensor in the group's bus image (sensor axes, about its origin, which is
+  /// the tool point): the impedance law gets its reading every cycle. Set-up only.
+  void bind_wrench(const drivers::WrenchFeedback* wrench) noexcept { wrench_ = wrench; }
 
   /// Applies a command from the command ring in the cycle of nominal time `t_k`. RT-safe.
   void apply(const GroupCommand& command, rt::Nanos t_k, rt::EventSink& events) noexcept;
@@ -87,6 +90,9 @@ class AxisGroup {
   void motion_command(const GroupCommand& c, rt::EventSink& events) noexcept;
   void set_law(const GroupCommand& c, rt::EventSink& events) noexcept;
   void set_gains(const GroupCommand& c, rt::EventSink& events) noexcept;
+  void impedance_command(const GroupCommand& c, rt::EventSink& events) noexcept;
+  void feed_law() noexcept;
+  void fill_tool_sample(CycleSample& s) const noexcept;
   void reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept;
   bool all_feedback_fresh() const noexcept;
   bool all_axes_in(drivers::cia402::DriveState s) const noexcept;
@@ -120,6 +126,8 @@ class AxisGroup {
   std::unique_ptr<CartesianPath> cartesian_;
   control::TaskPose tcp_;
   bool tcp_valid_ = false;
+  const drivers::WrenchFeedback* wrench_ = nullptr;
+  control::TaskVector measured_wrench_;  ///< what the impedance law got last (base axes, about the tool point)
 
   control::JointVector tau_;
   control::JointVector torque_limit_;

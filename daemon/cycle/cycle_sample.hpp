@@ -46,6 +46,16 @@ struct CycleSample {
   /// only for a group whose robot has kinematics, and NaN when not valid.
   bool tcp_valid = false;
   std::array<double, 3> tcp_m{kNoTcp, kNoTcp, kNoTcp};
+  /// The tool's orientation as a unit quaternion (w, x, y, z), base frame; identity for a tool
+  /// that does not turn (the delta-3), NaN when tcp_valid is false.
+  std::array<double, 4> tcp_quaternion{kNoTcp, kNoTcp, kNoTcp, kNoTcp};
+  /// The active law is the Cartesian impedance: the wrench and force targets below are its.
+  bool impedance = false;
+  /// The measured wrench the law used: fx, fy, fz (N), tx, ty, tz (N m), base axes, torque about
+  /// the tool point (the environment's wrench on the tool); zero without a sensor.
+  std::array<double, 6> wrench{};
+  /// f_d per translation axis x, y, z (N); NaN where the axis is position-controlled.
+  std::array<double, 3> force_target_n{kNoTcp, kNoTcp, kNoTcp};
 
   static constexpr double kNoTcp = std::numeric_limits<double>::quiet_NaN();
 };

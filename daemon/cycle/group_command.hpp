@@ -33,6 +33,13 @@ struct GroupCommand {
     /// A quintic move from rest (at least `duration_s`, within the move bounds below) to the
     /// start of `excitation`, then `periods` periods of that series, sampled in closed form.
     kExcitation,
+    /// The impedance law's K_d = `stiffness`, B_d = `damping` on `task_axis`, reached over its
+    /// gain ramp (checked against the discrete-time rule on the non-RT side and again here).
+    kImpedanceGains,
+    /// Regulate the contact force along translation `task_axis` to `force_n` (the impedance
+    /// law's force loop); checked against the torque limits at the measured pose here.
+    kForceTarget,
+    kForceClear,  ///< back to position along `task_axis`
   };
   /// Waypoints of one trajectory command: the path also passes the start.
   static constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -60,6 +67,9 @@ struct GroupCommand {
   /// non-RT side by control::check_series) and how many periods to play.
   control::FourierSeries excitation;
   std::uint32_t periods = 0;
+  std::uint8_t task_axis = 0;           ///< impedance gains, force target: 0..5 = x, y, z, rx, ry, rz
+  double stiffness = 0.0, damping = 0.0;  ///< impedance gains (N/m, N s/m; N m/rad, N m s/rad)
+  double force_n = 0.0;                   ///< force target: the environment's force on the tool
 };
 
 static_assert(static_cast<std::size_t>(control::kMaxWaypoints) == GroupCommand::kMaxWaypoints + 1,

@@ -50,7 +50,10 @@ void SimBus::activate() {
   for (Eigen::Index i = 0; i < n; ++i) q_[i] = params_.axes[i].initial_position_rad;
   qd_.setZero(n);
   plant_->reset(q_, qd_);
-  if (force_sensor_.sensor) force_sensor_.sensor->reset(true_sensor_wrench());
+  if (force_sensor_.sensor) {
+    force_sensor_.sensor->reset(true_sensor_wrench());
+    if (force_sensor_.tare_samples > 0) force_sensor_.sensor->tare(force_sensor_.tare_samples);
+  }
   for (std::size_t i = 0; i < params_.axis_count; ++i) {
     drives_[i] = cia402::DeviceStateMachine{};
     drives_[i].power_up_done();

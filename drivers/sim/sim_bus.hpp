@@ -38,6 +38,9 @@ struct SimBusParams {
 struct SimForceSensor {
   std::unique_ptr<control::ForceTorqueSensor> sensor;
   Eigen::Isometry3d tool_in_sensor = Eigen::Isometry3d::Identity();  ///< the tool frame in the sensor's frame
+  /// At activation the sensor tares over this many samples (an operator zeroing it before work,
+  /// with the tool in free space); 0 leaves its bias in the readings.
+  std::uint32_t tare_samples = 0;
 };
 
 /// A simulated bus: one plant for all its axes (they are coupled through M(q) and C(q, q̇)),

@@ -47,3 +47,10 @@ motion_test(delta_circle_test LABELS integration
   SOURCES delta_circle_test.cpp
   LIBS motion_daemon)
 target_compile_definitions(delta_circle_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
+
+# The UR5-like arm on the table under Cartesian impedance, for minutes of simulated time: the
+# series-spring force at rest, then a force target reached without overshoot.
+motion_test(ur5_impedance_test LABELS integration
+  SOURCES ur5_impedance_test.cpp
+  LIBS motion_daemon)
+target_compile_definitions(ur5_impedance_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")

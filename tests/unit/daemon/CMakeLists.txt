@@ -1,7 +1,7 @@
 motion_test(daemon_test LABELS unit
   SOURCES watchdog_test.cpp rt_self_check_test.cpp event_flood_test.cpp law_guard_test.cpp
     canopen_config_check_test.cpp ethercat_config_check_test.cpp overrun_log_test.cpp delta_config_check_test.cpp
-    cartesian_line_plan_test.cpp
+    cartesian_line_plan_test.cpp impedance_config_check_test.cpp
   LIBS motion_daemon)
 target_compile_definitions(daemon_test PRIVATE MOTION_CONFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}/config")
 
