@@ -65,15 +65,17 @@ TEST(ImpedanceConfigCheck, ADampingTooFastForThePeriodIsRefusedAtTheDamping) {
 }
 
 TEST(ImpedanceConfigCheck, TheSameTargetIsRefusedAtALongerPeriod) {
-  // rho = B/M = 36.1 rad/s: rho*T = 0.036 at 1 ms, 0.18 at 5 ms. Every axis then fails; the
-  // first reported is x's damping (B/M sets rho on each).
-  const std::string yaml = replace_once(example(), "period_us: 1000", "period_us: 5000");
+  // rho = B/M = 36.1 rad/s on x, y, z (44 on the rotations): rho*T = 0.036 at 1 ms, 0.108 at
+  // 3 ms. Every axis then fails; the first reported is x's damping (B/M sets rho on each). The
+  // sensor's filter comes below the Nyquist frequency of the longer period.
+  const std::string yaml =
+      replace_once(replace_once(example(), "period_us: 1000", "period_us: 3000"), "cutoff_hz: 200.0", "cutoff_hz: 100.0");
   const auto errors = errors_of(yaml);
   ASSERT_EQ(errors.size(), 6u) << config::test::dump(errors);
   EXPECT_EQ(errors[0].key, "groups[0].impedance.x.damping");
   EXPECT_EQ(errors[0].line, locate_after(yaml, "damping: ").line);
   EXPECT_EQ(errors[0].column, locate_after(yaml, "damping: ").column);
-  EXPECT_NE(errors[0].reason.find("period 0.005 s"), std::string::npos) << errors[0].reason;
+  EXPECT_NE(errors[0].reason.find("period 0.003 s"), std::string::npos) << errors[0].reason;
 }
 
 TEST(ImpedanceConfigCheck, ANonPositiveInertiaIsRefusedAtItsValue) {
