@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "config/loader.hpp"
+#include "control/laws/impedance_params.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "rt/clock.hpp"
 #include "rt/sanitizer.hpp"
@@ -266,6 +267,60 @@ TEST(CycleAllocation, DeltaCircleAndCartesianLineWithoutHeapUse) {
     // the encoder's quantum through J, far below a millimetre.
     for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(last.tcp_m[k], task.target_m[k], 1e-3) << k;
   }
+}
+
+// The Cartesian impedance's RT paths on the UR5 pressing on the table: the contact plant and the
+// F/T sensor in the bus, the sensed wrench into the law every cycle, and each impedance command
+// kind, accepted and refused, on the trapped thread.
+TEST(CycleAllocation, ImpedanceContactAndItsCommandsWithoutHeapUse) {
+  const config::Config cfg = config::load_file(std::string(MOTION_EXAMPLES_DIR) + "/ur5_impedance.yaml");
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  test::ScriptedTask task(*cycle);
+  const auto at = [&task](std::uint64_t when, GroupCommand c) { task.script.emplace_back(when, c); };
+  GroupCommand gains = command(GroupCommand::Type::kImpedanceGains, 1);
+  gains.task_axis = 2;
+  gains.stiffness = 1500.0;
+  gains.damping = 94.0;
+  at(4000, gains);
+  GroupCommand too_stiff = gains;  // sqrt(2e6 / 3) T = 0.82: beyond the discrete-time rule
+  too_stiff.sequence = 2;
+  too_stiff.stiffness = 2e6;
+  at(4500, too_stiff);
+  GroupCommand force = command(GroupCommand::Type::kForceTarget, 3);
+  force.task_axis = 2;
+  force.force_n = 12.0;
+  at(5000, force);
+  GroupCommand too_hard = force;  // far beyond what the joints' torque limits hold
+  too_hard.sequence = 4;
+  too_hard.force_n = 1e5;
+  at(5500, too_hard);
+  GroupCommand clear = command(GroupCommand::Type::kForceClear, 5);
+  clear.task_axis = 2;
+  at(6000, clear);
+  task.last_cycle = 7000;
+  task.samples.reserve(task.last_cycle + 100);
+  task.events.reserve(1000);
+  EXPECT_EQ(trapped_run(cfg, task), 0u);
+  cycle->deactivate();
+  ASSERT_GE(task.samples.size(), task.last_cycle);
+  std::vector<double> rejected;  // the sequence numbers refused, and why
+  for (const auto& e : task.events) {
+    EXPECT_NE(e.severity, rt::Severity::kFault) << rt::event_name(e.code) << " at cycle " << e.cycle;
+    if (e.code == rt::EventCode::kCommandRejected) rejected.push_back(e.value);
+    if (e.code == rt::EventCode::kCommandRejected && e.value == 2.0) {
+      EXPECT_EQ(e.limit, -300.0 - static_cast<double>(control::ImpedanceCheck::kTooFastForPeriod));
+    }
+    if (e.code == rt::EventCode::kCommandRejected && e.value == 4.0) {
+      EXPECT_EQ(e.limit, -300.0 - static_cast<double>(control::ImpedanceCheck::kBeyondTorqueLimits));
+    }
+  }
+  EXPECT_EQ(rejected, (std::vector<double>{2.0, 4.0}));
+  EXPECT_TRUE(task.samples.at(5200).impedance);
+  EXPECT_EQ(task.samples.at(5200).force_target_n[2], 12.0);
+  EXPECT_EQ(task.samples.at(5700).force_target_n[2], 12.0);  // the refused target changed nothing
+  EXPECT_TRUE(std::isnan(task.samples.at(6200).force_target_n[2]));
+  EXPECT_GT(task.samples.at(5200).wrench[2], 1.0);  // pressing on the table, as the sensor says
 }
 
 TEST(AllocTrap, CountsAllocationsOfTheArmedThread) {
