@@ -23,9 +23,12 @@ enum class CommandKind : std::uint8_t {
   kSetGains = 8,    ///< new gains for the listed axes, swapped at a cycle boundary
   kSetLaw = 9,      ///< a different control law; only while disabled
   kMoveCartesian = 10,  ///< a straight line of the tool point to `values` = x, y, z (m), from rest
+  kImpedanceGains = 11, ///< the impedance law's K_d, B_d on `task_axis` (ramped, bumpless)
+  kForceTarget = 12,    ///< the impedance law regulates the contact force on `task_axis` to `force_n`
+  kForceClear = 13,     ///< back to position on `task_axis`
 };
 inline constexpr std::uint8_t kCommandKindMin = 1;
-inline constexpr std::uint8_t kCommandKindMax = 10;
+inline constexpr std::uint8_t kCommandKindMax = 13;
 
 enum class TrajectoryType : std::uint8_t { kQuintic = 0, kTrapezoidal = 1, kJerkLimited = 2 };
 inline constexpr std::uint8_t kTrajectoryTypeCount = 3;
@@ -67,7 +70,11 @@ struct CommandRequest {
   AxisGains gains;
   std::string law;
   double duration_s = 0.0;  ///< move_cartesian: at least this long; 0 = as short as the limits allow
-  std::string group;        ///< move_cartesian: the group's name; empty = the group served
+  std::string group;        ///< move_cartesian, impedance, force: the group's name; empty = the group served
+  std::string task_axis;    ///< impedance, force: x, y, z, rx, ry, rz
+  double stiffness = 0.0;   ///< impedance: K_d
+  double damping = 0.0;     ///< impedance: B_d
+  double force_n = 0.0;     ///< force: the target (N)
 };
 
 inline constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -101,6 +108,8 @@ struct Command {
   std::array<double, 3> cartesian_target_m{};
   double duration_s = 0.0;
   std::array<double, kMaxAxes> checked_from_rad{};
+  std::uint8_t task_axis = 0;  ///< impedance, force: 0..5 = x, y, z, rx, ry, rz
+  double stiffness = 0.0, damping = 0.0, force_n = 0.0;
 };
 
 /// The answer to one command.

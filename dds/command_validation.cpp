@@ -72,9 +72,36 @@ std::optional<Verdict> check_state(CommandKind kind, GroupState state) {
     case CommandKind::kDisable:
     case CommandKind::kQuickStop:
     case CommandKind::kSetGains:
+    case CommandKind::kImpedanceGains:  // the law in use decides (the owner's state check)
+    case CommandKind::kForceClear:
+      break;
+    case CommandKind::kForceTarget:
+      // The reach check takes the measured pose, and the force loop acts only while tracking.
+      if (state != GroupState::kEnabled && state != GroupState::kMoving) {
+        return reject(RejectReason::kWrongState, "force refused" + in + ": enable first");
+      }
       break;
   }
   return std::nullopt;
+}
+
+bool impedance_kind(CommandKind kind) {
+  return kind == CommandKind::kImpedanceGains || kind == CommandKind::kForceTarget || kind == CommandKind::kForceClear;
+}
+
+/// The task axis of an impedance or force command: its index, or why not.
+std::optional<Verdict> check_task_axis(const CommandRequest& request, Command& cmd) {
+  static constexpr const char* kNames[] = {"x", "y", "z", "rx", "ry", "rz"};
+  const bool force = cmd.kind != CommandKind::kImpedanceGains;
+  const std::size_t count = force ? 3 : 6;  // forces act along translation axes only
+  for (std::size_t i = 0; i < count; ++i) {
+    if (request.task_axis == kNames[i]) {
+      cmd.task_axis = static_cast<std::uint8_t>(i);
+      return std::nullopt;
+    }
+  }
+  return reject(RejectReason::kUnknownAxis, "unknown task axis '" + request.task_axis + "' (" +
+                                                (force ? "x, y or z: forces act along translations" : "x, y, z, rx, ry or rz") + ")");
 }
 
 // A requested v/a/j bound: 0 means "the axis limit"; otherwise positive, finite, and not above
@@ -152,6 +179,14 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     if (!std::isfinite(request.duration_s)) return reject(RejectReason::kNonFinite, "duration is not finite");
     if (request.duration_s < 0.0) return reject(RejectReason::kOutOfLimits, "duration " + fmt(request.duration_s) + " s is negative");
     cmd.duration_s = request.duration_s;
+  }
+
+  if (impedance_kind(kind)) {
+    if (!request.group.empty() && request.group != context.group) {
+      return reject(RejectReason::kMalformed, "unknown group '" + request.group + "' (motiond serves group '" + context.group +
+                                                  "' over DDS)");
+    }
+    if (auto v = check_task_axis(request, cmd)) return *v;
   }
 
   if (motion_kind(kind) && kind != CommandKind::kJog && kind != CommandKind::kMoveCartesian) {
@@ -255,11 +290,29 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
       std::copy(request.law.begin(), request.law.end(), cmd.law.begin());
       break;
 
+    case CommandKind::kImpedanceGains:
+      if (!std::isfinite(request.stiffness) || !std::isfinite(request.damping)) {
+        return reject(RejectReason::kNonFinite, "stiffness or damping is not finite");
+      }
+      if (!(request.stiffness > 0.0) || !(request.damping > 0.0)) {
+        return reject(RejectReason::kOutOfLimits, "stiffness " + fmt(request.stiffness) + " and damping " +
+                                                      fmt(request.damping) + " must be > 0");
+      }
+      cmd.stiffness = request.stiffness;
+      cmd.damping = request.damping;
+      break;
+
+    case CommandKind::kForceTarget:
+      if (!std::isfinite(request.force_n)) return reject(RejectReason::kNonFinite, "force target is not finite");
+      cmd.force_n = request.force_n;
+      break;
+
     case CommandKind::kEnable:
     case CommandKind::kDisable:
     case CommandKind::kQuickStop:
     case CommandKind::kFaultReset:
     case CommandKind::kMoveCartesian:
+    case CommandKind::kForceClear:
       break;
   }
   if (context.motion_check && motion_kind(kind)) {
@@ -269,6 +322,12 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
   if (context.state_check) {
     std::string why = context.state_check(cmd);
     if (!why.empty()) return reject(RejectReason::kWrongState, std::move(why));
+  }
+  // The law's own rules (the discrete-time rule for gains, the torque limits' reach for a
+  // force) are, after the state check has found the impedance in use, the owner's to check: refused as out of limits.
+  if (context.impedance_check && impedance_kind(kind)) {
+    std::string why = context.impedance_check(cmd);
+    if (!why.empty()) return reject(RejectReason::kOutOfLimits, std::move(why));
   }
   return out;
 }

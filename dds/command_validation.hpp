@@ -36,6 +36,10 @@ struct ValidationContext {
   /// check above, for what only the owner knows (e.g. set-gains needs the law in use to take
   /// gains): a non-empty message refuses it with kWrongState. Validating thread; may be empty.
   std::function<std::string(const Command&)> state_check;
+  /// Impedance and force commands, after state_check: the impedance law's own rules (the
+  /// discrete-time rule for new gains, the torque limits' reach for a force target, naming the
+  /// joint); empty = fine, else why (refused as kOutOfLimits). Unset: not checked.
+  std::function<std::string(const Command&)> impedance_check;
 };
 
 /// The outcome of validating one request: either an accepted Command, or a reason and a

@@ -27,6 +27,9 @@ const char* command_kind_name(CommandKind kind) noexcept {
     case CommandKind::kSetGains: return "set-gains";
     case CommandKind::kSetLaw: return "set-law";
     case CommandKind::kMoveCartesian: return "move-cartesian";
+    case CommandKind::kImpedanceGains: return "impedance-set";
+    case CommandKind::kForceTarget: return "force";
+    case CommandKind::kForceClear: return "force-clear";
   }
   return "unknown";
 }

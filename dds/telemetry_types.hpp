@@ -54,6 +54,15 @@ struct CycleTelemetry {
   bool tcp_valid = false;
   std::array<double, 3> tcp_m{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                               std::numeric_limits<double>::quiet_NaN()};
+  /// The tool's orientation, a unit quaternion (w, x, y, z); NaN when tcp_valid is false.
+  std::array<double, 4> tcp_quaternion{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  /// The impedance law is in use: its measured wrench (fx, fy, fz N; tx, ty, tz N m; base axes,
+  /// about the tool point) and force targets (x, y, z; NaN where position-controlled).
+  bool impedance = false;
+  std::array<double, 6> wrench{};
+  std::array<double, 3> force_target_n{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct AxisGains {

@@ -29,6 +29,20 @@ void to_wire(const CycleTelemetry& in, msg::CycleSample& out) {
   out.tcp_x_m(in.tcp_valid ? in.tcp_m[0] : nan);
   out.tcp_y_m(in.tcp_valid ? in.tcp_m[1] : nan);
   out.tcp_z_m(in.tcp_valid ? in.tcp_m[2] : nan);
+  out.tcp_qw(in.tcp_valid ? in.tcp_quaternion[0] : nan);
+  out.tcp_qx(in.tcp_valid ? in.tcp_quaternion[1] : nan);
+  out.tcp_qy(in.tcp_valid ? in.tcp_quaternion[2] : nan);
+  out.tcp_qz(in.tcp_valid ? in.tcp_quaternion[3] : nan);
+  out.impedance(in.impedance);
+  out.fx_n(in.wrench[0]);
+  out.fy_n(in.wrench[1]);
+  out.fz_n(in.wrench[2]);
+  out.tx_nm(in.wrench[3]);
+  out.ty_nm(in.wrench[4]);
+  out.tz_nm(in.wrench[5]);
+  out.force_target_x_n(in.impedance ? in.force_target_n[0] : nan);
+  out.force_target_y_n(in.impedance ? in.force_target_n[1] : nan);
+  out.force_target_z_n(in.impedance ? in.force_target_n[2] : nan);
 }
 
 CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
@@ -53,6 +67,10 @@ CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
   }
   out.tcp_valid = in.tcp_valid();
   if (out.tcp_valid) out.tcp_m = {in.tcp_x_m(), in.tcp_y_m(), in.tcp_z_m()};
+  if (out.tcp_valid) out.tcp_quaternion = {in.tcp_qw(), in.tcp_qx(), in.tcp_qy(), in.tcp_qz()};
+  out.impedance = in.impedance();
+  out.wrench = {in.fx_n(), in.fy_n(), in.fz_n(), in.tx_nm(), in.ty_nm(), in.tz_nm()};
+  if (out.impedance) out.force_target_n = {in.force_target_x_n(), in.force_target_y_n(), in.force_target_z_n()};
   return out;
 }
 
@@ -202,6 +220,10 @@ msg::Command to_wire(const CommandRequest& in) {
   out.law(in.law);
   out.duration_s(in.duration_s);
   out.group(in.group);
+  out.task_axis(in.task_axis.substr(0, 8));
+  out.stiffness(in.stiffness);
+  out.damping(in.damping);
+  out.force_n(in.force_n);
   return out;
 }
 
@@ -223,6 +245,10 @@ CommandRequest from_wire(const msg::Command& in) {
   out.law = in.law().to_string();
   out.duration_s = in.duration_s();
   out.group = in.group().to_string();
+  out.task_axis = in.task_axis().to_string();
+  out.stiffness = in.stiffness();
+  out.damping = in.damping();
+  out.force_n = in.force_n();
   return out;
 }
 

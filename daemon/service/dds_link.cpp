@@ -9,7 +9,9 @@
 #include "config/hash.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/cartesian_limits.hpp"
+#include "daemon/assembly/group_factory.hpp"
 #include "daemon/assembly/kinematics_factory.hpp"
+#include "daemon/assembly/law_factory.hpp"
 #include "daemon/cycle/trajectory_command.hpp"
 #include "dds/command_types.hpp"
 #include "dds/motiond_dds.hpp"
@@ -126,6 +128,21 @@ bool translate(const dds::Command& in, std::size_t axis_count, const std::vector
       out.duration_s = in.duration_s;
       out.checked_from_rad = in.checked_from_rad;
       return true;
+    case dds::CommandKind::kImpedanceGains:
+      out.type = GroupCommand::Type::kImpedanceGains;
+      out.task_axis = in.task_axis;
+      out.stiffness = in.stiffness;
+      out.damping = in.damping;
+      return true;
+    case dds::CommandKind::kForceTarget:
+      out.type = GroupCommand::Type::kForceTarget;
+      out.task_axis = in.task_axis;
+      out.force_n = in.force_n;
+      return true;
+    case dds::CommandKind::kForceClear:
+      out.type = GroupCommand::Type::kForceClear;
+      out.task_axis = in.task_axis;
+      return true;
     case dds::CommandKind::kSetLaw: {
       const std::optional<config::LawKind> law = config::parse_word<config::LawKind>(in.law.data());
       const auto it = law ? std::find(laws.begin(), laws.end(), *law) : laws.end();
@@ -175,6 +192,15 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   dds::MotiondDdsSetup setup = make_setup(config);
   setup.validation.motion_check = [this](dds::Command& c) { return check_motion(c); };
   setup.validation.state_check = [this](const dds::Command& c) { return check_state(c); };
+  setup.validation.impedance_check = [this](const dds::Command& c) { return check_impedance(c); };
+  // The command thread's own impedance law (the cycle has its own), to put each impedance
+  // command to the law's own rules before it is queued.
+  if (std::find(laws_.begin(), laws_.end(), config::LawKind::kImpedance) != laws_.end()) {
+    impedance_checker_ = std::make_unique<LawBundle>(make_law(config, g, config::LawKind::kImpedance, group_model(config, g)));
+    impedance_inertia_.clear();
+    for (const auto& a : g.impedance.axes) impedance_inertia_.push_back(a.inertia);
+  }
+  last_position_.setZero(static_cast<Eigen::Index>(axis_count_));
   dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
                config.dds.domain_id);
@@ -215,11 +241,54 @@ std::string DdsLink::check_motion(dds::Command& command) {
   return {};
 }
 
+std::string DdsLink::check_impedance(const dds::Command& command) {
+  if (!impedance_checker_ || impedance_checker_->impedance == nullptr) return {};
+  control::CartesianImpedance& law = *impedance_checker_->impedance;
+  const auto axis = static_cast<Eigen::Index>(command.task_axis);
+  const char* name = control::task_axis_name(axis);
+  if (command.kind == dds::CommandKind::kImpedanceGains) {
+    const control::ImpedanceCheck check = law.set_axis_gains(axis, command.stiffness, command.damping);
+    if (check == control::ImpedanceCheck::kOk) return {};
+    std::string why = "impedance set refused on " + std::string(name) + ": " + control::to_string(check);
+    if (check == control::ImpedanceCheck::kTooFastForPeriod && static_cast<std::size_t>(axis) < impedance_inertia_.size()) {
+      const control::ImpedanceAxis a{impedance_inertia_[static_cast<std::size_t>(axis)], command.damping, command.stiffness};
+      why += " (rho*T = " + std::to_string(control::fastest_pole_bound_rad_s(a) * law.config().period_s) + " with inertia " +
+             std::to_string(a.inertia) + ")";
+    }
+    return why;
+  }
+  if (command.kind == dds::CommandKind::kForceClear) law.clear_force_target(axis);  // as the cycle will
+  if (command.kind != dds::CommandKind::kForceTarget) return {};
+  control::JointVector q;
+  {
+    std::lock_guard<std::mutex> lock(reference_mutex_);
+    if (!have_reference_) return "the group's position is not known yet";
+    q = last_position_;
+  }
+  const control::ForceTargetResult r = law.set_force_target(axis, command.force_n, q);
+  if (r.status == control::ImpedanceCheck::kOk) return {};
+  std::string why = "force refused on " + std::string(name) + ": " + control::to_string(r.status);
+  if (r.status == control::ImpedanceCheck::kBeyondTorqueLimits && r.joint >= 0 &&
+      static_cast<std::size_t>(r.joint) < axis_names_.size()) {
+    why += ": joint " + axis_names_[static_cast<std::size_t>(r.joint)] + " would need " + std::to_string(r.needed_nm) +
+           " N m, its limit is " + std::to_string(r.limit_nm) + " N m";
+  }
+  return why;
+}
+
 std::string DdsLink::check_state(const dds::Command& command) {
   if (command.kind == dds::CommandKind::kMoveCartesian) return kinematics_ ? std::string() : no_kinematics_;
-  if (command.kind != dds::CommandKind::kSetGains) return {};
+  const bool impedance = command.kind == dds::CommandKind::kImpedanceGains ||
+                         command.kind == dds::CommandKind::kForceTarget || command.kind == dds::CommandKind::kForceClear;
+  if (command.kind != dds::CommandKind::kSetGains && !impedance) return {};
   std::lock_guard<std::mutex> lock(reference_mutex_);
   const config::LawKind law = checked_law_index_ < laws_.size() ? laws_[checked_law_index_] : laws_.front();
+  if (impedance) {
+    if (law == config::LawKind::kImpedance) return {};
+    return std::string(dds::command_kind_name(command.kind)) + " refused: the law in use is " +
+           std::string(config::word_of(law)) + ", not impedance" +
+           (impedance_checker_ ? " (set-law impedance first, while disabled)" : "");
+  }
   if (law == config::LawKind::kPid) return {};
   return "set-gains refused: the law in use is " + std::string(config::word_of(law)) +
          ", and gains are PID's (set-law pid first, while disabled)";
@@ -237,7 +306,10 @@ void DdsLink::on_sample(const CycleSample& s) {
   law_index_ = s.law;
   {
     std::lock_guard<std::mutex> lock(reference_mutex_);
-    for (std::size_t i = 0; i < s.axis_count && i < axis_count_; ++i) last_reference_[static_cast<Eigen::Index>(i)] = s.reference_rad[i];
+    for (std::size_t i = 0; i < s.axis_count && i < axis_count_; ++i) {
+      last_reference_[static_cast<Eigen::Index>(i)] = s.reference_rad[i];
+      last_position_[static_cast<Eigen::Index>(i)] = s.position_rad[i];
+    }
     have_reference_ = true;
     checked_law_index_ = s.law;
   }
@@ -255,6 +327,10 @@ void DdsLink::on_sample(const CycleSample& s) {
   }
   t.tcp_valid = s.tcp_valid;
   t.tcp_m = s.tcp_m;
+  t.tcp_quaternion = s.tcp_quaternion;
+  t.impedance = s.impedance;
+  t.wrench = s.wrench;
+  t.force_target_n = s.force_target_n;
   last_state_ = s.state;
   dds_->publish_cycle(t);
 }

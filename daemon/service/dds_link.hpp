@@ -10,6 +10,7 @@
 #include "control/kinematics/kinematics.hpp"
 #include "control/trajectory/planned_motion.hpp"
 #include "daemon/cycle/cycle_sample.hpp"
+#include "daemon/cycle/law_bundle.hpp"
 #include "daemon/cycle/motion_cycle.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/event.hpp"
@@ -52,6 +53,12 @@ class DdsLink {
   /// Whether the law in use takes the command (set-gains sets PID gains): answered to the client
   /// instead of a reply "accepted" for a command the cycle would then refuse.
   std::string check_state(const dds::Command& command);
+  /// The impedance law's own rules on an impedance or force command, on the command thread's
+  /// instance of the law (impedance_checker_), at the group's last measured position.
+  std::string check_impedance(const dds::Command& command);
+  std::unique_ptr<LawBundle> impedance_checker_;  ///< null when the group does not prepare the impedance
+  std::vector<double> impedance_inertia_;         ///< M_d per task axis, for the refusal's figures
+  control::JointVector last_position_;            ///< measured, under reference_mutex_
   std::size_t axis_count_ = 0;
   control::JointLimits axis_limits_;
   std::mutex reference_mutex_;  // on_sample (supervisor thread) vs. check_motion/check_state (command thread)

@@ -134,7 +134,26 @@ json status_json(const motion::dds::StateSample& s, const std::optional<motion::
   }
   json j{{"group_state", motion::dds::group_state_name(s.group_state)}, {"cycle", c.cycle}, {"t_k_ns", c.t_k}, {"axes", axes}};
   // The tool point, for a group whose robot has kinematics; null for every other group.
-  j["tcp"] = c.tcp_valid ? json{{"x_m", c.tcp_m[0]}, {"y_m", c.tcp_m[1]}, {"z_m", c.tcp_m[2]}} : json(nullptr);
+  j["tcp"] = c.tcp_valid ? json{{"x_m", c.tcp_m[0]},
+                                {"y_m", c.tcp_m[1]},
+                                {"z_m", c.tcp_m[2]},
+                                {"quaternion_wxyz", {c.tcp_quaternion[0], c.tcp_quaternion[1], c.tcp_quaternion[2],
+                                                     c.tcp_quaternion[3]}}}
+                         : json(nullptr);
+  // The impedance law's measured wrench and force targets (null where position-controlled);
+  // null when another law is in use.
+  if (c.impedance) {
+    json targets = json::object();
+    const char* names[] = {"x", "y", "z"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      targets[names[k]] = std::isnan(c.force_target_n[k]) ? json(nullptr) : json(c.force_target_n[k]);
+    }
+    j["impedance"] = {{"wrench", {{"fx_n", c.wrench[0]}, {"fy_n", c.wrench[1]}, {"fz_n", c.wrench[2]},
+                                  {"tx_nm", c.wrench[3]}, {"ty_nm", c.wrench[4]}, {"tz_nm", c.wrench[5]}}},
+                      {"force_target_n", targets}};
+  } else {
+    j["impedance"] = nullptr;
+  }
   if (stats) {
     j["stats"] = {{"cycles", stats->cycles},
                   {"overruns", stats->overruns},
@@ -167,9 +186,21 @@ void print_status(const motion::dds::StateSample& s, const std::optional<motion:
                 a.velocity_rad_s, a.torque_nm, a.reference_rad, a.following_error_rad, drive_state_name(a.drive_state), a.mode);
   }
   if (c.tcp_valid) {
-    std::printf("tcp (m)  x %.6f  y %.6f  z %.6f\n", c.tcp_m[0], c.tcp_m[1], c.tcp_m[2]);
+    std::printf("tcp (m)  x %.6f  y %.6f  z %.6f   q (w x y z) %.6f %.6f %.6f %.6f\n", c.tcp_m[0], c.tcp_m[1], c.tcp_m[2],
+                c.tcp_quaternion[0], c.tcp_quaternion[1], c.tcp_quaternion[2], c.tcp_quaternion[3]);
   } else {
     std::printf("tcp      none (the group's robot has no kinematics)\n");
+  }
+  if (c.impedance) {
+    std::printf("wrench   f (N) %.3f %.3f %.3f   t (N m) %.4f %.4f %.4f\n", c.wrench[0], c.wrench[1], c.wrench[2], c.wrench[3],
+                c.wrench[4], c.wrench[5]);
+    std::printf("force    target (N)");
+    const char* names[] = {"x", "y", "z"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (std::isnan(c.force_target_n[k])) std::printf("  %s position", names[k]);
+      else std::printf("  %s %.3f", names[k], c.force_target_n[k]);
+    }
+    std::printf("\n");
   }
 }
 
@@ -303,7 +334,7 @@ int main(int argc, char** argv) {
   law->require_subcommand(1);
   auto* law_set = law->add_subcommand("set", "switch to a prepared law (the group must be disabled)");
   std::string law_name;
-  law_set->add_option("name", law_name, "pid, ctc, robust_ctc or adaptive_ctc")->required();
+  law_set->add_option("name", law_name, "pid, ctc, robust_ctc, adaptive_ctc or impedance")->required();
 
   auto* jog = app.add_subcommand("jog", "velocity jog with a deadman deadline");
   std::vector<std::string> jog_axes;
@@ -324,6 +355,23 @@ int main(int argc, char** argv) {
   gains_set->add_option("--ki", new_gains.ki)->required();
   gains_set->add_option("--kd", new_gains.kd)->required();
   gains_set->add_option("--kaw", new_gains.kaw);
+
+  auto* impedance = app.add_subcommand("impedance", "the Cartesian impedance law's gains");
+  impedance->require_subcommand(1);
+  auto* impedance_set = impedance->add_subcommand("set", "K_d and B_d of one task axis, reached over the law's gain ramp");
+  std::string impedance_axis, impedance_group;
+  double impedance_k = 0.0, impedance_b = 0.0;
+  impedance_set->add_option("--axis", impedance_axis, "task axis: x, y, z, rx, ry, rz")->required();
+  impedance_set->add_option("--stiffness", impedance_k, "K_d (N/m; N m/rad on rx, ry, rz)")->required();
+  impedance_set->add_option("--damping", impedance_b, "B_d (N s/m; N m s/rad on rx, ry, rz)")->required();
+  impedance_set->add_option("--group", impedance_group, "the group (default: the one motiond serves)");
+
+  auto* force = app.add_subcommand("force", "a contact force target along a task axis (the impedance law's force loop)");
+  auto* force_clear = force->add_subcommand("clear", "back to position along the axis");
+  std::string force_axis, force_target, force_group;
+  force->add_option("--axis", force_axis, "task axis: x, y or z")->required();
+  force->add_option("--target", force_target, "N (the surface's force on the tool along the axis), or off");
+  force->add_option("--group", force_group, "the group (default: the one motiond serves)");
 
   auto* record = app.add_subcommand("record", "record every cycle of every axis to CSV");
   double record_s = 5.0;
@@ -439,6 +487,35 @@ int main(int argc, char** argv) {
       }
       if (g.json) std::cout << json{{"law", stats->law}, {"axes", axes}}.dump(2) << "\n";
       if (!g.json) std::printf("law %s\n", stats->law.c_str());
+    }
+    if (impedance_set->parsed()) {
+      CommandRequest r = simple(CommandKind::kImpedanceGains);
+      r.task_axis = impedance_axis;
+      r.stiffness = impedance_k;
+      r.damping = impedance_b;
+      r.group = impedance_group;
+      Session(g, true).command(r);
+    }
+    if (force->parsed()) {
+      const bool off = force_clear->parsed() || force_target == "off";
+      if (!off && force_target.empty()) {
+        std::cerr << "motionctl: force needs --target N, --target off or the subcommand clear\n";
+        throw Exit{kExitError};
+      }
+      CommandRequest r = simple(off ? CommandKind::kForceClear : CommandKind::kForceTarget);
+      r.task_axis = force_axis;
+      r.group = force_group;
+      if (!off) {
+        try {
+          std::size_t used = 0;
+          r.force_n = std::stod(force_target, &used);
+          if (used != force_target.size()) throw std::invalid_argument("number");
+        } catch (const std::exception&) {
+          std::cerr << "motionctl: --target '" << force_target << "' is not a force in N or off\n";
+          throw Exit{kExitError};
+        }
+      }
+      Session(g, true).command(r);
     }
     if (record->parsed()) {
       std::mutex m;
