@@ -175,6 +175,91 @@ TEST_F(MotiondDds, AGroupWithoutKinematicsHasNoToolPointAndRefusesCartesianMoves
   EXPECT_NE(refused.output.find("no kinematics"), std::string::npos) << refused.output;
 }
 
+// Impedance commands reach a group whose law is PID: refused with the reason, nothing changes.
+TEST_F(MotiondDds, ImpedanceCommandsAreRefusedWhenTheLawIsNotImpedance) {
+  const auto gains = ctl({"--json", "impedance", "set", "--axis", "z", "--stiffness", "1000", "--damping", "60"});
+  EXPECT_EQ(gains.exit_code, 1) << gains.output;
+  EXPECT_NE(gains.output.find("\"wrong_state\""), std::string::npos) << gains.output;
+  EXPECT_NE(gains.output.find("the law in use is pid, not impedance"), std::string::npos) << gains.output;
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const auto force = ctl({"force", "--axis", "z", "--target", "10"});
+  EXPECT_EQ(force.exit_code, 1) << force.output;
+  EXPECT_NE(force.output.find("not impedance"), std::string::npos) << force.output;
+  EXPECT_TRUE(status()["impedance"].is_null());
+}
+
+// The UR5 on the table (config/examples/ur5_impedance.yaml) as an operator sets its impedance
+// and its contact force.
+class MotiondImpedanceDds : public MotiondDds {
+ protected:
+  void SetUp() override {
+    if (MOTION_ASAN || MOTION_TSAN) {
+      // Sanitized, the six-joint chain's contact plant and law do not keep a 1 ms period, and a
+      // longer one breaks the example's own discrete-time rule; the unsanitized build runs it.
+      GTEST_SKIP() << "the UR5 impedance example needs an unsanitized build to keep its 1 ms period";
+    }
+    domain_ = std::to_string(100 + (getpid() + 25) % 100);
+    std::ifstream in(std::string(MOTION_EXAMPLES_DIR) + "/ur5_impedance.yaml");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    replace(text, "robot: ../robots/ur5.urdf", "robot: " + std::string(MOTION_EXAMPLES_DIR) + "/../robots/ur5.urdf");
+    text += "dds:\n  domain_id: " + domain_ + "\n";
+    config_path_ = temp_path("ur5_impedance.yaml");
+    std::ofstream(config_path_) << text;
+    daemon_ = std::make_unique<motion::test::BackgroundProcess>(
+        MOTIOND_PATH, std::vector<std::string>{"--config", config_path_, "--clock", "real"}, temp_path("ur5_impedance.log"));
+  }
+};
+
+TEST_F(MotiondImpedanceDds, GainsAndForceTargetsAreCheckedByTheLawsRulesAndTheStateCarriesTheWrench) {
+  // The program enables the arm and presses it on the table.
+  ASSERT_TRUE(wait_for_state("enabled"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const auto resting = status();
+  ASSERT_TRUE(resting["impedance"].is_object()) << resting.dump();
+  ASSERT_TRUE(resting["tcp"]["quaternion_wxyz"].is_array()) << resting.dump();
+  double norm = 0.0;
+  for (const auto& q : resting["tcp"]["quaternion_wxyz"]) norm += q.get<double>() * q.get<double>();
+  EXPECT_NEAR(norm, 1.0, 1e-9);
+  EXPECT_GT(resting["impedance"]["wrench"]["fz_n"].get<double>(), 1.0) << resting.dump();  // on the table
+  EXPECT_TRUE(resting["impedance"]["force_target_n"]["z"].is_null());
+
+  // sqrt(2e6 / 3 kg) at 1 ms: rho*T = 0.82, beyond the rule.
+  const auto stiff = ctl({"--json", "impedance", "set", "--axis", "z", "--stiffness", "2e6", "--damping", "100"});
+  EXPECT_EQ(stiff.exit_code, 1) << stiff.output;
+  EXPECT_NE(stiff.output.find("\"out_of_limits\""), std::string::npos) << stiff.output;
+  EXPECT_NE(stiff.output.find("too fast for the control period"), std::string::npos) << stiff.output;
+  const auto rotation = ctl({"force", "--axis", "rx", "--target", "5"});
+  EXPECT_EQ(rotation.exit_code, 1) << rotation.output;
+  EXPECT_NE(rotation.output.find("unknown task axis"), std::string::npos) << rotation.output;
+  const auto hard = ctl({"force", "--axis", "z", "--target", "100000"});
+  EXPECT_EQ(hard.exit_code, 1) << hard.output;
+  EXPECT_NE(hard.output.find("out_of_limits"), std::string::npos) << hard.output;
+  EXPECT_NE(hard.output.find("would need"), std::string::npos) << hard.output;
+  EXPECT_TRUE(status()["impedance"]["force_target_n"]["z"].is_null());  // nothing changed
+
+  const auto force = ctl({"--json", "force", "--axis", "z", "--target", "12"});
+  ASSERT_EQ(force.exit_code, 0) << force.output;
+  EXPECT_NE(force.output.find("\"accepted\":true"), std::string::npos) << force.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(4000));  // the force loop's 2 rad/s, several time constants
+  const auto pressing = status();
+  EXPECT_EQ(pressing["impedance"]["force_target_n"]["z"].get<double>(), 12.0) << pressing.dump();
+  // The sensed force, noise (0.1 N) and a reading's tare error aside.
+  EXPECT_NEAR(pressing["impedance"]["wrench"]["fz_n"].get<double>(), 12.0, 0.5) << pressing.dump();
+  const auto text = ctl({"status"});
+  EXPECT_NE(text.output.find("target (N)  x position  y position  z 12.000"), std::string::npos) << text.output;
+
+  ASSERT_EQ(ctl({"force", "clear", "--axis", "z"}).exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_TRUE(status()["impedance"]["force_target_n"]["z"].is_null());
+  const auto softer = ctl({"impedance", "set", "--axis", "z", "--stiffness", "1500", "--damping", "94"});
+  EXPECT_EQ(softer.exit_code, 0) << softer.output;
+  ASSERT_TRUE(wait_for_state("enabled"));
+}
+
 // The delta-3 example, program off, as an operator drives its tool point.
 class MotiondDeltaDds : public MotiondDds {
  protected:

@@ -129,6 +129,10 @@ void FakeMotiond::apply(const Command& c) {
     }
     case CommandKind::kMoveCartesian:
       break;  // the fake's arm has no tool point (motiond itself refuses the command then)
+    case CommandKind::kImpedanceGains:
+    case CommandKind::kForceTarget:
+    case CommandKind::kForceClear:
+      break;  // the fake's law is PID (motiond itself refuses these then)
   }
 }
 

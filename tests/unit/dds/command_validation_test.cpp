@@ -391,5 +391,70 @@ TEST(CommandValidation, ACartesianMoveIsCheckedAndCompletedByTheOwner) {
   EXPECT_EQ(reason(r, context(GroupState::kDisabled)), RejectReason::kWrongState);
 }
 
+CommandRequest impedance_gains(const std::string& axis, double k, double b) {
+  CommandRequest r = request(CommandKind::kImpedanceGains);
+  r.task_axis = axis;
+  r.stiffness = k;
+  r.damping = b;
+  return r;
+}
+
+CommandRequest force_target(const std::string& axis, double f) {
+  CommandRequest r = request(CommandKind::kForceTarget);
+  r.task_axis = axis;
+  r.force_n = f;
+  return r;
+}
+
+TEST(CommandValidation, ImpedanceGainsNameATaskAxisAndArePositiveAndFinite) {
+  Verdict v = validate_command(impedance_gains("rz", 40.0, 2.0), context());
+  ASSERT_TRUE(v.accepted()) << v.message;
+  EXPECT_EQ(v.command.task_axis, 5);
+  EXPECT_EQ(v.command.stiffness, 40.0);
+  EXPECT_EQ(v.command.damping, 2.0);
+  EXPECT_EQ(reason(impedance_gains("w", 40.0, 2.0)), RejectReason::kUnknownAxis);
+  EXPECT_EQ(reason(impedance_gains("z", kNaN, 2.0)), RejectReason::kNonFinite);
+  EXPECT_EQ(reason(impedance_gains("z", 100.0, kInf)), RejectReason::kNonFinite);
+  EXPECT_EQ(reason(impedance_gains("z", 0.0, 2.0)), RejectReason::kOutOfLimits);
+  EXPECT_EQ(reason(impedance_gains("z", 100.0, -1.0)), RejectReason::kOutOfLimits);
+}
+
+TEST(CommandValidation, ForceTargetsActAlongTranslationsWhileTracking) {
+  Verdict v = validate_command(force_target("y", -8.0), context());
+  ASSERT_TRUE(v.accepted()) << v.message;
+  EXPECT_EQ(v.command.task_axis, 1);
+  EXPECT_EQ(v.command.force_n, -8.0);
+  EXPECT_EQ(reason(force_target("rx", 1.0)), RejectReason::kUnknownAxis);
+  EXPECT_EQ(reason(force_target("z", kNaN)), RejectReason::kNonFinite);
+  EXPECT_EQ(reason(force_target("z", 10.0), context(GroupState::kDisabled)), RejectReason::kWrongState);
+  CommandRequest other = force_target("z", 10.0);
+  other.group = "elsewhere";
+  EXPECT_EQ(reason(other), RejectReason::kMalformed);
+  // Clearing a target is fine in any state (it only returns to position).
+  CommandRequest clear = request(CommandKind::kForceClear);
+  clear.task_axis = "z";
+  EXPECT_TRUE(validate_command(clear, context(GroupState::kDisabled)).accepted());
+}
+
+TEST(CommandValidation, TheLawsOwnRulesComeAfterTheStateCheckAndRefuseAsOutOfLimits) {
+  ValidationContext c = context();
+  int asked = 0;
+  c.state_check = [](const Command&) -> std::string { return "the law in use is pid, not impedance"; };
+  c.impedance_check = [&asked](const Command&) -> std::string {
+    ++asked;
+    return "too fast";
+  };
+  Verdict wrong_law = validate_command(impedance_gains("z", 2e6, 100.0), c);
+  EXPECT_EQ(wrong_law.reason, RejectReason::kWrongState);
+  EXPECT_EQ(asked, 0);  // the law's rules are not asked of a law that is not in use
+  c.state_check = {};
+  Verdict too_fast = validate_command(impedance_gains("z", 2e6, 100.0), c);
+  EXPECT_EQ(too_fast.reason, RejectReason::kOutOfLimits);
+  EXPECT_EQ(too_fast.message, "too fast");
+  EXPECT_EQ(asked, 1);
+  EXPECT_TRUE(validate_command(move({"elbow"}, {0.5}), c).accepted());  // other kinds never ask
+  EXPECT_EQ(asked, 1);
+}
+
 }  // namespace
 }  // namespace motion::dds
