@@ -134,5 +134,29 @@ TEST(ImpedanceConfigCheck, ASensorFilterAboveNyquistIsRefusedAtItsCutoff) {
   expect_one(yaml, "buses[0].environment.sensor.cutoff_hz", locate_after(yaml, "cutoff_hz: "), "Nyquist");
 }
 
+/// The delta-3 example under the impedance without a sensor (the passive form), its three
+/// translation axes at zeta = 0.7 (B = 2 zeta sqrt(K M)); `extra` adds lines to the section.
+std::string delta_impedance(const std::string& extra = "") {
+  std::string yaml = read_text(MOTION_CONFIG_SOURCE_DIR "/examples/delta_circle.yaml");
+  yaml = replace_once(yaml, "    law: ctc\n", "    law: impedance\n");
+  return replace_once(yaml, "program:\n",
+                      "    impedance:\n"
+                      "      x: {inertia: 1.0, damping: 31.3, stiffness: 500.0}\n"
+                      "      y: {inertia: 1.0, damping: 31.3, stiffness: 500.0}\n"
+                      "      z: {inertia: 1.0, damping: 31.3, stiffness: 500.0}\n"
+                      "      wrench: none\n" +
+                          extra + "program:\n");
+}
+
+TEST(ImpedanceConfigCheck, TheDeltaTakesTheImpedanceOnItsThreeTranslations) {
+  const std::string yaml = delta_impedance();
+  EXPECT_TRUE(errors_of(yaml).empty()) << config::test::dump(errors_of(yaml));
+}
+
+TEST(ImpedanceConfigCheck, ARotationAxisOnTheDeltaIsRefusedAtIt) {
+  const std::string yaml = delta_impedance("      rz: {inertia: 0.05, damping: 2.2, stiffness: 50.0}\n");
+  expect_one(yaml, "groups[0].impedance.rz", locate(yaml, "{inertia: 0.05"), "does not turn");
+}
+
 }  // namespace
 }  // namespace motion::daemon
