@@ -102,6 +102,24 @@ buses:
     wkc_error_limit: 5
     watchdog_ms: 50
     axes: [hip, knee]
+    environment:
+      planes:
+        - point_m: [0.1, 0.2, 0.3]
+          normal: [0.6, 0.8, 0.0]
+          stiffness_n_m: 10000.0
+          damping_n_s_m: 20.0
+          friction_coefficient: 0.2
+          friction_velocity_m_s: 0.02
+      sensor:
+        force_noise_n: [0.1, 0.2, 0.3]
+        torque_noise_nm: [0.01, 0.02, 0.03]
+        force_bias_n: [1.0, -1.0, 2.0]
+        torque_bias_nm: [0.1, -0.1, 0.2]
+        force_range_n: 300.0
+        torque_range_nm: 20.0
+        cutoff_hz: 100.0
+        seed: 9
+        tare_samples: 10
 groups:
   - name: leg
     axes: [hip, knee]
@@ -125,6 +143,22 @@ groups:
       adaptation_gain: 0.25
       torque_scale: false
       constant_bias: false
+    impedance:
+      x: {inertia: 2.0, damping: 80.0, stiffness: 1500.0}
+      y: {inertia: 2.5, damping: 85.0, stiffness: 1600.0}
+      z: {inertia: 3.5, damping: 90.0, stiffness: 1700.0}
+      rx: {inertia: 0.04, damping: 2.0, stiffness: 40.0}
+      ry: {inertia: 0.05, damping: 2.1, stiffness: 45.0}
+      rz: {inertia: 0.06, damping: 2.2, stiffness: 48.0}
+      wrench: none
+      posture_frequency_rad_s: 4.0
+      posture_damping_ratio: 0.8
+      max_apparent_mass_kg: 50.0
+      characteristic_length_m: 0.4
+      force_bandwidth_rad_s: 1.5
+      force_offset_limit_m: 0.04
+      force_offset_rate_m_s: 0.02
+      gain_ramp_s: 0.3
     pid:
       anti_windup: conditional
       gravity_feedforward: false

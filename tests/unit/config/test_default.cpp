@@ -210,8 +210,15 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
     }
   }
   shape.buses.resize(c.buses.size());
-  for (std::size_t i = 0; i < c.buses.size(); ++i)
+  for (std::size_t i = 0; i < c.buses.size(); ++i) {
     shape.buses[i].axes.resize(c.buses[i].axes.size());
+    // Stated sections: the same sections of the struct defaults (a plane's point has none).
+    EnvironmentConfig& e = shape.buses[i].environment;
+    e.enabled = c.buses[i].environment.enabled;
+    e.sensor.enabled = c.buses[i].environment.sensor.enabled;
+    e.planes.resize(c.buses[i].environment.planes.size());
+    for (auto& p : e.planes) p.point_m.assign(3, 0.0);
+  }
   shape.groups.resize(c.groups.size());
   for (std::size_t i = 0; i < c.groups.size(); ++i) {
     shape.groups[i].axes.resize(c.groups[i].axes.size());
@@ -219,6 +226,10 @@ TEST(EveryKey, EveryValueDiffersFromTheDefault) {
     shape.groups[i].ctc.gains.resize(c.groups[i].ctc.gains.size());
     shape.groups[i].robust_ctc.gains.resize(c.groups[i].robust_ctc.gains.size());
     shape.groups[i].adaptive_ctc.gains.resize(c.groups[i].adaptive_ctc.gains.size());
+    shape.groups[i].impedance.enabled = c.groups[i].impedance.enabled;
+    for (std::size_t k = 0; k < shape.groups[i].impedance.axes.size(); ++k) {
+      shape.groups[i].impedance.axes[k].given = c.groups[i].impedance.axes[k].given;
+    }
   }
   shape.dds.udp_interfaces.resize(c.dds.udp_interfaces.size());
   shape.dds.initial_peers.resize(c.dds.initial_peers.size());
