@@ -66,5 +66,20 @@ TEST(ConfigHash, ChangesWithAnySingleValue) {
   }
 }
 
+TEST(ConfigHash, ChangesWithAnImpedanceOrEnvironmentValue) {
+  const std::string text = test::read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ur5_impedance.yaml");
+  const std::string base = config_hash(load_string(text, "t.yaml"));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"z: {inertia: 3.0, damping: 108.4, stiffness: 2000.0}", "z: {inertia: 3.0, damping: 108.4, stiffness: 2001.0}"},
+           {"wrench: sensor", "wrench: none"},
+           {"force_bandwidth_rad_s: 2.0", "force_bandwidth_rad_s: 1.9"},
+           {"stiffness_n_m: 20000.0", "stiffness_n_m: 20001.0"},
+           {"point_m: [0.61, 0.109, 0.3295]", "point_m: [0.61, 0.109, 0.3296]"},
+           {"seed: 7", "seed: 8"},
+           {"tare_samples: 100", "tare_samples: 101"}}) {
+    EXPECT_NE(config_hash(load_string(replace_once(text, from, to), "t.yaml")), base) << from << " -> " << to;
+  }
+}
+
 }  // namespace
 }  // namespace motion::config
