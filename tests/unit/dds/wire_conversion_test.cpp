@@ -70,6 +70,53 @@ TEST(WireConversion, CommandRoundTripsThroughCdr) {
   EXPECT_EQ(cback.values, cartesian.values);
   EXPECT_EQ(cback.duration_s, 1.25);
   EXPECT_EQ(cback.group, "delta");
+
+  CommandRequest impedance;
+  impedance.kind = static_cast<std::uint8_t>(CommandKind::kImpedanceGains);
+  impedance.task_axis = "rz";
+  impedance.stiffness = 45.5;
+  impedance.damping = 2.25;
+  impedance.force_n = -12.5;
+  impedance.group = "arm";
+  msg::Command iw = to_wire(impedance);
+  const CommandRequest iback = from_wire(through_cdr<msg::CommandPubSubType>(iw));
+  EXPECT_EQ(iback.task_axis, "rz");
+  EXPECT_EQ(iback.stiffness, 45.5);
+  EXPECT_EQ(iback.damping, 2.25);
+  EXPECT_EQ(iback.force_n, -12.5);
+  EXPECT_EQ(iback.group, "arm");
+}
+
+// The impedance's telemetry: orientation, wrench and force targets travel; under another law
+// (or without a tool point) they read back absent.
+TEST(WireConversion, OrientationWrenchAndForceTargetsRoundTrip) {
+  CycleTelemetry with;
+  with.axis_count = 6;
+  with.tcp_valid = true;
+  with.tcp_m = {0.6, 0.1, 0.33};
+  with.tcp_quaternion = {0.5, -0.5, 0.5, 0.5};
+  with.impedance = true;
+  with.wrench = {0.1, -0.2, 9.2, 0.01, -0.02, 0.003};
+  with.force_target_n = {std::nan(""), std::nan(""), 15.0};
+  msg::CycleSample s;
+  to_wire(with, s);
+  const CycleTelemetry back = from_wire(through_cdr<msg::CycleSamplePubSubType>(s), GroupState::kEnabled);
+  EXPECT_EQ(back.tcp_quaternion, with.tcp_quaternion);
+  EXPECT_TRUE(back.impedance);
+  EXPECT_EQ(back.wrench, with.wrench);
+  EXPECT_TRUE(std::isnan(back.force_target_n[0]) && std::isnan(back.force_target_n[1]));
+  EXPECT_EQ(back.force_target_n[2], 15.0);
+
+  CycleTelemetry other;  // another law, no tool point: stale numbers never travel
+  other.axis_count = 2;
+  other.tcp_quaternion = {1.0, 0.0, 0.0, 0.0};
+  other.force_target_n = {1.0, 2.0, 3.0};
+  msg::CycleSample o;
+  to_wire(other, o);
+  const CycleTelemetry oback = from_wire(through_cdr<msg::CycleSamplePubSubType>(o), GroupState::kEnabled);
+  EXPECT_FALSE(oback.impedance);
+  for (double x : oback.tcp_quaternion) EXPECT_TRUE(std::isnan(x));
+  for (double x : oback.force_target_n) EXPECT_TRUE(std::isnan(x));
 }
 
 // The tool point travels when there is one, and reads back absent (NaN) when there is none.
