@@ -13,10 +13,13 @@
 //     contact force once through the spring and once through the inertia shaping (M_d Λ⁻¹),
 //     bounded by 1 + M_d / λ_min(Λ) on the translation rows.
 // The force loop then settles the measured force at f_d, so its steady force is held to the tare
-// term alone, and its overshoot beyond f_d to 20 % of the step (the bound).
+// term alone, and its overshoot beyond f_d to 20 % of the step (the bound). The sensor's
+// noise is seeded: a run repeats to the bit, another seed gives another run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -34,6 +37,7 @@
 #include "daemon/assembly/plant_factory.hpp"
 #include "drivers/sim/sim_bus.hpp"
 #include "rt/clock.hpp"
+#include "tests/integration/scripted_task.hpp"
 
 namespace motion {
 namespace {
@@ -190,6 +194,39 @@ TEST(Ur5Impedance, RestsOnTheTableWithTheSeriesSpringForceThenReachesTheForceTar
   EXPECT_NEAR(mean_before(task.force_n, kCycles), want.rest_force_n, want.rest_tolerance_n);
   std::printf("rest %.4f N (closed form %.4f +- %.4f), tracked %.4f N, peak %.4f N, after clear %.4f N\n", rest,
               want.rest_force_n, want.rest_tolerance_n, tracked, peak, mean_before(task.force_n, kCycles));
+}
+
+/// The sensed fz of the first `cycles` cycles of the example, `from` replaced by `to` in its text.
+std::vector<double> sensed_fz(std::uint64_t cycles, const std::string& from = "", const std::string& to = "") {
+  std::ifstream in(example());
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  if (!from.empty()) yaml.replace(yaml.find(from), from.size(), to);
+  const config::Config cfg = config::load_string(yaml, example(), daemon::config_checks());
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  test::ScriptedTask task(*cycle);
+  task.last_cycle = cycles;
+  task.samples.reserve(cycles + 10);
+  rt::SimClock clock;
+  rt::CycleLoop loop(clock, daemon::loop_config(cfg, 0.0), task);
+  loop.run();
+  cycle->deactivate();
+  std::vector<double> out;
+  for (const auto& sample : task.samples) out.push_back(sample.wrench[2]);
+  return out;
+}
+
+TEST(Ur5Impedance, TheSensorsNoiseIsSeeded) {
+  // Pressing on the table from about 2.5 s: 4 s take in the contact.
+  const std::vector<double> a = sensed_fz(4000), b = sensed_fz(4000);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a, b);  // the same seed, the same run to the bit
+  EXPECT_GT(a.back(), 1.0);
+  const std::vector<double> c = sensed_fz(4000, "seed: 7", "seed: 8");
+  ASSERT_EQ(c.size(), a.size());
+  EXPECT_NE(c, a);
 }
 
 }  // namespace
