@@ -1,6 +1,7 @@
 #include "daemon/assembly/kinematics_factory.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "control/kinematics/delta3_kinematics.hpp"
 #include "control/kinematics/serial_kinematics.hpp"
@@ -16,10 +17,11 @@ std::string owner_of(const config::GroupConfig& g, const config::BusConfig& b) {
 }
 
 std::unique_ptr<control::Kinematics> chain_kinematics(const config::Config& c, const config::GroupConfig& g,
-                                                      const config::BusConfig& b, const std::string& file) {
+                                                      const config::BusConfig& b, const std::string& file,
+                                                      Eigen::Index task_dim = 3) {
   const control::ChainModel chain = load_chain_file(c, file, owner_of(g, b));
   control::SerialKinematicsConfig k;
-  k.task_dim = 3;
+  k.task_dim = task_dim;
   const auto n = static_cast<Eigen::Index>(g.axes.size());
   k.lower_limit.resize(n);
   k.upper_limit.resize(n);
@@ -45,6 +47,31 @@ std::unique_ptr<control::Kinematics> group_kinematics(const config::Config& c, c
     return std::make_unique<control::Delta3Kinematics>(load_delta3_file(c, file, owner_of(g, *b)).geometry);
   }
   return chain_kinematics(c, g, *b, file);
+}
+
+std::unique_ptr<control::Kinematics> task_kinematics(const config::Config& c, const config::GroupConfig& g) {
+  const config::BusConfig* b = group_bus(c, g);
+  const std::string file = model_file(c, g);
+  if (b != nullptr && !file.empty() && b->plant == config::PlantKind::kChain) return chain_kinematics(c, g, *b, file, 6);
+  return group_kinematics(c, g);
+}
+
+std::unique_ptr<control::Kinematics> plant_tool_kinematics(const config::Config& c, const config::BusConfig& b) {
+  switch (b.plant) {
+    case config::PlantKind::kDelta3: return std::make_unique<control::Delta3Kinematics>(load_delta3(c, b).geometry);
+    case config::PlantKind::kChain: {
+      control::SerialKinematicsConfig k;
+      k.task_dim = 6;
+      try {
+        return std::make_unique<control::SerialKinematics>(load_robot(c, b), k);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error("bus '" + b.name + "': robot '" + b.robot + "': kinematics: " + e.what());
+      }
+    }
+    case config::PlantKind::kRigid2Link:
+    case config::PlantKind::kFlexible2Link: break;
+  }
+  return nullptr;
 }
 
 std::string no_kinematics_reason(const config::Config& c, const config::GroupConfig& g) {
