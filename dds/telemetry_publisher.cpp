@@ -229,6 +229,7 @@ void TelemetryPublisher::publish_stats(const StatsReport& report, const CommandC
     g.kaw(report.gains[i].kaw);
     s.gains().push_back(g);
   }
+  for (std::size_t i = 0; i < report.buses.size() && i < kMaxAxes; ++i) s.buses().push_back(to_wire(report.buses[i]));
   if (m.stats->write(&s)) ++m.counters.stats;
 }
 

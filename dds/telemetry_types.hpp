@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rt/bus_diagnostics.hpp"
 #include "rt/capacities.hpp"
 #include "rt/cycle_stats.hpp"
 #include "rt/time.hpp"
@@ -70,6 +71,13 @@ struct QueueDrops {
   std::uint64_t command = 0;  ///< accepted commands that found the RT command queue full
 };
 
+/// One bus's link figures for motiond/stats.
+struct BusReport {
+  std::string name;
+  std::string backend;  ///< the config's word
+  rt::BusDiagnostics figures;
+};
+
 /// What the daemon hands the publisher about once a second. Copied out of the RT side (e.g.
 /// through rt::LatestValue); big (five histograms), so it is passed by reference.
 struct StatsReport {
@@ -82,6 +90,7 @@ struct StatsReport {
   std::string law;
   GroupState group_state = GroupState::kDisabled;
   std::vector<AxisGains> gains;  ///< one per axis, group order
+  std::vector<BusReport> buses;  ///< one per bus, config order (sized once, at set-up)
 };
 
 /// A histogram as a subscriber sees it.
@@ -93,6 +102,31 @@ struct HistogramSummary {
   std::uint64_t overflow = 0;
   std::uint32_t first_bin = 0;
   std::vector<std::uint64_t> counts;  ///< bins first_bin, first_bin + 1, ...
+};
+
+/// A signed histogram (the DC phase error) as a subscriber sees it: counts[i] is bin
+/// first_bin + i, holding [(first_bin + i)·bin_ns, (first_bin + i + 1)·bin_ns).
+struct SignedHistogramSummary {
+  rt::Nanos bin_ns = 0;
+  std::uint64_t count = 0;
+  rt::Nanos min = 0, max = 0, p01 = 0, p50 = 0, p99 = 0, abs_p99 = 0, abs_max = 0;
+  double mean = 0.0;
+  std::uint64_t underflow = 0, overflow = 0;
+  std::int32_t first_bin = 0;
+  std::vector<std::uint64_t> counts;
+};
+
+/// One bus's block of motiond/stats as a subscriber sees it.
+struct BusDiagnosticsSample {
+  std::string name, backend;
+  bool reported = false;
+  std::uint64_t frames_sent = 0, frames_received = 0, frames_lost = 0, bad_frames = 0, wkc_errors = 0;
+  std::uint32_t max_lost_in_row = 0;
+  std::uint64_t dc_lock_restarts = 0;
+  std::vector<std::uint16_t> slave_state, slave_state_code;
+  bool dc = false;
+  double dc_rate_ppm = 0.0, dc_last_ns = 0.0;
+  SignedHistogramSummary dc_phase_error;
 };
 
 /// motiond/stats as a subscriber sees it.
@@ -109,6 +143,7 @@ struct StatsSample {
   GroupState group_state = GroupState::kDisabled;
   std::vector<std::string> axis_names;
   std::vector<AxisGains> gains;
+  std::vector<BusDiagnosticsSample> buses;
 };
 
 /// motiond/state as a subscriber sees it: consecutive (or decimated) cycles.

@@ -115,6 +115,99 @@ HistogramSummary from_wire(const msg::HistogramData& in) {
   return out;
 }
 
+msg::SignedHistogramData to_wire(const rt::SignedHistogram& in) {
+  msg::SignedHistogramData out;
+  out.bin_ns(in.bin_ns());
+  out.count(in.count());
+  out.min_ns(in.min());
+  out.max_ns(in.max());
+  out.mean_ns(in.mean());
+  out.p01_ns(in.percentile(0.01));
+  out.p50_ns(in.percentile(0.50));
+  out.p99_ns(in.percentile(0.99));
+  out.abs_p99_ns(in.abs_percentile(0.99));
+  out.abs_max_ns(in.max_abs());
+  out.underflow(in.underflow());
+  out.overflow(in.overflow());
+  // Only the populated span travels, indexed from zero: bin i here is first_bin + i there.
+  std::size_t first = rt::SignedHistogram::kBins, last = 0;
+  for (std::size_t i = 0; i < rt::SignedHistogram::kBins; ++i) {
+    if (in.bin(i) == 0) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  if (first == rt::SignedHistogram::kBins) {
+    out.first_bin(0);
+  } else {
+    out.first_bin(static_cast<std::int32_t>(static_cast<std::int64_t>(first) - rt::SignedHistogram::kZeroBin));
+    for (std::size_t i = first; i <= last; ++i) out.counts().push_back(in.bin(i));
+  }
+  return out;
+}
+
+SignedHistogramSummary from_wire(const msg::SignedHistogramData& in) {
+  SignedHistogramSummary out;
+  out.bin_ns = in.bin_ns();
+  out.count = in.count();
+  out.min = in.min_ns();
+  out.max = in.max_ns();
+  out.mean = in.mean_ns();
+  out.p01 = in.p01_ns();
+  out.p50 = in.p50_ns();
+  out.p99 = in.p99_ns();
+  out.abs_p99 = in.abs_p99_ns();
+  out.abs_max = in.abs_max_ns();
+  out.underflow = in.underflow();
+  out.overflow = in.overflow();
+  out.first_bin = in.first_bin();
+  out.counts = in.counts();
+  return out;
+}
+
+msg::BusDiagnostics to_wire(const BusReport& in) {
+  const rt::BusDiagnostics& d = in.figures;
+  msg::BusDiagnostics out;
+  out.name(in.name.substr(0, 32));
+  out.backend(in.backend.substr(0, 16));
+  out.reported(d.reported);
+  out.frames_sent(d.frames_sent);
+  out.frames_received(d.frames_received);
+  out.frames_lost(d.frames_lost);
+  out.max_lost_in_row(d.max_lost_in_row);
+  out.bad_frames(d.bad_frames);
+  out.wkc_errors(d.wkc_errors);
+  out.dc_lock_restarts(d.dc_lock_restarts);
+  const std::size_t n = std::min<std::size_t>(d.slave_count, d.slave_state.size());
+  out.slave_state().assign(d.slave_state.begin(), d.slave_state.begin() + static_cast<std::ptrdiff_t>(n));
+  out.slave_state_code().assign(d.slave_state_code.begin(), d.slave_state_code.begin() + static_cast<std::ptrdiff_t>(n));
+  out.dc(d.dc);
+  out.dc_rate_ppm(d.dc_rate_ppm);
+  out.dc_last_ns(d.dc_last_ns);
+  if (d.dc) out.dc_phase_error(to_wire(d.dc_phase_error));
+  return out;
+}
+
+BusDiagnosticsSample from_wire(const msg::BusDiagnostics& in) {
+  BusDiagnosticsSample out;
+  out.name = in.name().to_string();
+  out.backend = in.backend().to_string();
+  out.reported = in.reported();
+  out.frames_sent = in.frames_sent();
+  out.frames_received = in.frames_received();
+  out.frames_lost = in.frames_lost();
+  out.max_lost_in_row = in.max_lost_in_row();
+  out.bad_frames = in.bad_frames();
+  out.wkc_errors = in.wkc_errors();
+  out.dc_lock_restarts = in.dc_lock_restarts();
+  out.slave_state = in.slave_state();
+  out.slave_state_code = in.slave_state_code();
+  out.dc = in.dc();
+  out.dc_rate_ppm = in.dc_rate_ppm();
+  out.dc_last_ns = in.dc_last_ns();
+  out.dc_phase_error = from_wire(in.dc_phase_error());
+  return out;
+}
+
 StatsSample from_wire(const msg::Stats& in) {
   StatsSample out;
   out.stamp = in.stamp_ns();
@@ -141,6 +234,7 @@ StatsSample from_wire(const msg::Stats& in) {
   out.group_state = group_state_from_wire(in.group_state());
   for (const auto& n : in.axis_names()) out.axis_names.push_back(n.to_string());
   for (const auto& g : in.gains()) out.gains.push_back(AxisGains{g.kp(), g.ki(), g.kd(), g.kaw()});
+  for (const auto& b : in.buses()) out.buses.push_back(from_wire(b));
   return out;
 }
 

@@ -16,6 +16,10 @@ StateSample from_wire(const msg::StateBatch& in);
 
 msg::HistogramData to_wire(const rt::Histogram& in);
 HistogramSummary from_wire(const msg::HistogramData& in);
+msg::SignedHistogramData to_wire(const rt::SignedHistogram& in);
+SignedHistogramSummary from_wire(const msg::SignedHistogramData& in);
+msg::BusDiagnostics to_wire(const BusReport& in);
+BusDiagnosticsSample from_wire(const msg::BusDiagnostics& in);
 StatsSample from_wire(const msg::Stats& in);
 
 msg::Event to_wire(const rt::Event& in);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "drivers/process_image.hpp"
+#include "rt/bus_diagnostics.hpp"
 #include "rt/event.hpp"
 #include "rt/event_sink.hpp"
 #include "rt/time.hpp"
@@ -41,6 +42,10 @@ class Bus {
   /// Clears the bus's own latched faults (lost frames, working counters, link), as the operator's
   /// fault reset does; the drives' faults are reset through their controlwords. RT-safe.
   virtual void acknowledge_faults() noexcept {}
+  /// Copies the bus's link figures into `out` (lost frames, working counters, slave states, the
+  /// DC phase error); a bus that keeps none leaves it as it is (`reported` false). The cycle calls
+  /// it on its own thread and hands the copy on. RT-safe: no allocation.
+  virtual void fill_diagnostics(rt::BusDiagnostics& /*out*/) const noexcept {}
 };
 
 }  // namespace motion::drivers

@@ -9,7 +9,10 @@ MotionCycle::MotionCycle(std::vector<std::unique_ptr<drivers::Bus>> buses, std::
       commands_(std::make_unique<CommandQueue>()),
       remote_commands_(std::make_unique<CommandQueue>()),
       samples_(std::make_unique<SampleQueue>()) {
-  for (std::size_t i = 0; i < buses_.size(); ++i) images_[i].axis_count = buses_[i]->axis_count();
+  for (std::size_t i = 0; i < buses_.size(); ++i) {
+    images_[i].axis_count = buses_[i]->axis_count();
+    diagnostics_.push_back(std::make_unique<rt::LatestValue<rt::BusDiagnostics>>());
+  }
 }
 
 void MotionCycle::activate() {
@@ -38,6 +41,17 @@ bool MotionCycle::run_cycle(const rt::CycleTiming& timing, rt::PhaseTimes& phase
     bus_fault = status == drivers::BusStatus::kFault || bus_fault;
     buses_ok = buses_ok && status == drivers::BusStatus::kOk;
   }
+  if (diagnostics_due_ == 0) {
+    // The slots start at their defaults and a bus fills the same fields every time.
+    for (std::size_t i = 0; i < buses_.size(); ++i) {
+      rt::BusDiagnostics& slot = diagnostics_[i]->write_slot();
+      slot.reported = false;
+      buses_[i]->fill_diagnostics(slot);
+      diagnostics_[i]->publish();
+    }
+    diagnostics_due_ = diagnostics_every_;
+  }
+  --diagnostics_due_;
   const bool clean = buses_ok && timing.consecutive_overruns == 0;
   if (clean) clean_cycles_.store(clean_cycles_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
   buses_ok_.store(buses_ok, std::memory_order_relaxed);

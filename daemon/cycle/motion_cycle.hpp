@@ -11,7 +11,9 @@
 #include "daemon/cycle/group_command.hpp"
 #include "drivers/bus.hpp"
 #include "rt/capacities.hpp"
+#include "rt/bus_diagnostics.hpp"
 #include "rt/cycle_loop.hpp"
+#include "rt/latest_value.hpp"
 #include "rt/spsc_queue.hpp"
 
 namespace motion::daemon {
@@ -54,6 +56,12 @@ class MotionCycle final : public rt::CycleTask {
   bool buses_ok() const noexcept { return buses_ok_.load(std::memory_order_relaxed); }
   /// Every group's sample of every cycle also goes here (optional; set before activation).
   void set_recorder(FlightRecorder* recorder) noexcept { recorder_ = recorder; }
+  /// Every `cycles` cycles (and in the first) each bus's diagnostics are copied out, as the loop
+  /// copies its statistics (rt::LoopConfig::full_stats_every). Set before activation.
+  void set_diagnostics_every(std::uint64_t cycles) noexcept { diagnostics_every_ = cycles > 0 ? cycles : 1; }
+  /// Non-RT reader of bus `i`'s newest diagnostics copy; false (and `out` as it was) when none is
+  /// new since the last read.
+  bool read_diagnostics(std::size_t i, rt::BusDiagnostics& out) noexcept { return diagnostics_[i]->read(out); }
 
  private:
   std::vector<std::unique_ptr<drivers::Bus>> buses_;
@@ -66,6 +74,10 @@ class MotionCycle final : public rt::CycleTask {
   bool shutdown_sent_ = false;
   CycleSample sample_;
   FlightRecorder* recorder_ = nullptr;
+  /// One triple buffer per bus, RT → non-RT (large: the phase-error histogram; allocated once).
+  std::vector<std::unique_ptr<rt::LatestValue<rt::BusDiagnostics>>> diagnostics_;
+  std::uint64_t diagnostics_every_ = 1000;
+  std::uint64_t diagnostics_due_ = 0;  ///< cycles until the next copy
   std::atomic<std::uint64_t> clean_cycles_{0};  ///< relaxed: a counter, nothing published behind it
   std::atomic<bool> buses_ok_{false};           ///< relaxed: a flag, nothing published behind it
 };

@@ -175,6 +175,7 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   dds::MotiondDdsSetup setup = make_setup(config);
   setup.validation.motion_check = [this](dds::Command& c) { return check_motion(c); };
   setup.validation.state_check = [this](const dds::Command& c) { return check_state(c); };
+  for (const config::BusConfig& b : config.buses) report_->buses.push_back({b.name, std::string(config::word_of(b.backend)), {}});
   dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
                config.dds.domain_id);
@@ -270,6 +271,8 @@ void DdsLink::tick() {
   report->stamp = now;
   report->period = loop_.config().period_ns;
   loop_.read_full_stats(report->loop);  // unchanged when nothing new: the last copy stays
+  // Unchanged when nothing new: the last copy stays.
+  for (std::size_t i = 0; i < report->buses.size() && i < cycle_.bus_count(); ++i) cycle_.read_diagnostics(i, report->buses[i].figures);
   report->drops.state = cycle_.samples().dropped();
   report->drops.event = cycle_.events().dropped();
   report->drops.command = commands_dropped_;

@@ -57,6 +57,13 @@ RunSummary collect(const config::Config& config, const rt::CycleLoop& loop, Moti
     }
     s.max_following_error_rad = std::max(s.max_following_error_rad, cycle.group(g).max_following_error());
   }
+  // The loop has stopped: the buses' own figures are read directly, to the last cycle.
+  for (std::size_t i = 0; i < cycle.bus_count() && i < config.buses.size(); ++i) {
+    BusSummary& b = s.buses.emplace_back();
+    b.name = config.buses[i].name;
+    b.backend = config::word_of(config.buses[i].backend);
+    cycle.bus(i).fill_diagnostics(b.figures);
+  }
   s.samples_dropped = cycle.samples().dropped();
   s.events_dropped = cycle.events().dropped();
   s.faults = sup.faults_logged();
@@ -108,6 +115,7 @@ int run_daemon(const config::Config& config, const RunOptions& options) {
   const bool stall_hook = config.rt.test_stall_after_cycles > 0;
   if (stall_hook) spdlog::warn("TEST HOOK rt.test_stall_after_cycles: the loop stalls after {} cycles", config.rt.test_stall_after_cycles);
   rt::CycleLoop loop(loop_clock, loop_config(config, options.duration_s), stall_hook ? static_cast<rt::CycleTask&>(stall) : *cycle);
+  cycle->set_diagnostics_every(loop.config().full_stats_every);
 
   Supervisor supervisor(loop, *cycle, make_naming(config), config.log.status_interval_s);
   ServiceLink service(config, loop, *cycle, supervisor);

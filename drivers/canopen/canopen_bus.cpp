@@ -232,6 +232,16 @@ void CanOpenBus::activate() {
   started_ = true;
 }
 
+void CanOpenBus::fill_diagnostics(rt::BusDiagnostics& out) const noexcept {
+  out.reported = true;
+  out.frames_received = 0;
+  out.bad_frames = unknown_frames_;
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    out.frames_received += axes_[i].diag.tpdos;
+    out.bad_frames += axes_[i].diag.bad_frames;
+  }
+}
+
 void CanOpenBus::deactivate() noexcept {
   if (!started_) return;
   // Stopped nodes leave operation; their own 6007h handling brings the power stage down.

@@ -53,6 +53,9 @@ class CanOpenBus final : public Bus {
   void acknowledge_faults() noexcept { ack_requested_.store(true, std::memory_order_relaxed); }
 
   const CanOpenAxisDiagnostics& diagnostics(std::size_t axis) const noexcept { return axes_[axis].diag; }
+  /// What applies of the common block: TPDOs received and frames dropped (no frames to lose, no
+  /// working counter, no distributed clocks; heartbeats speak for the nodes' states in events).
+  void fill_diagnostics(rt::BusDiagnostics& out) const noexcept override;
   const BusLoad& bus_load() const noexcept { return load_; }
   bool bus_off() const noexcept { return bus_off_; }
   bool error_passive() const noexcept { return error_passive_; }

@@ -24,7 +24,7 @@ double DcMasterLock::update(std::int64_t reference_ns, rt::Nanos master_ns, rt::
   sum_ += e;
   ++n_;
   max_abs_ = std::max(max_abs_, std::abs(e));
-  hist_.record(static_cast<rt::Nanos>(std::llround(std::abs(e))));
+  hist_.record(static_cast<rt::Nanos>(std::llround(e)));
   if (clock != nullptr) {
     const double wn = 2.0 * std::numbers::pi * p_.natural_hz;
     const double kp = 2.0 * p_.damping * wn, ki = wn * wn;

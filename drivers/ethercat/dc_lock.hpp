@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "rt/histogram.hpp"
+#include "rt/signed_histogram.hpp"
 #include "rt/steered_clock.hpp"
 #include "rt/time.hpp"
 
@@ -43,8 +43,8 @@ class DcMasterLock {
   double mean_error_ns() const noexcept { return n_ ? sum_ / static_cast<double>(n_) : 0.0; }
   double max_abs_error_ns() const noexcept { return max_abs_; }
   std::uint64_t samples() const noexcept { return n_; }
-  /// |ε| in 100 ns bins.
-  const rt::Histogram& histogram() const noexcept { return hist_; }
+  /// ε, signed, in 100 ns bins (rt::SignedHistogram: |ε| percentiles fold its two halves).
+  const rt::SignedHistogram& histogram() const noexcept { return hist_; }
   double integrator_rate() const noexcept { return integ_; }
   /// Forgets the statistics (not the lock), e.g. once converged.
   void reset_statistics() noexcept;
@@ -54,7 +54,7 @@ class DcMasterLock {
   double integ_ = 0.0;
   double last_ = 0.0, sum_ = 0.0, max_abs_ = 0.0;
   std::uint64_t n_ = 0;
-  rt::Histogram hist_{100};
+  rt::SignedHistogram hist_{100};
 };
 
 }  // namespace motion::drivers::ethercat

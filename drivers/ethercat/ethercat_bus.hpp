@@ -59,6 +59,8 @@ struct EthercatDiagnostics {
   bool lost_fault = false, wkc_fault = false, state_fault = false, link_down = false;
   rt::Nanos sync0_start_ns = 0;  ///< system time of the first SYNC0
   std::uint64_t op_cycle = 0;    ///< cycle at which every slave was in OP
+  /// Times |ε| reached dc_lock_threshold_ns in OP after being below it: the lock pulled in again.
+  std::uint64_t dc_lock_restarts = 0;
   double rate_ppm = 0.0;         ///< the lock's frequency estimate: master time base against CLOCK_MONOTONIC
   double initial_rate_ppm = 0.0; ///< the reference clock's rate estimated during set-up
 };
@@ -90,6 +92,8 @@ class EthercatBus final : public Bus {
 
   /// Clears latched frame / working-counter / link faults: the explicit reset command. RT-safe.
   void acknowledge_faults() noexcept override { ack_requested_.store(true, std::memory_order_relaxed); }
+  /// Frames, working counters, AL states and the DC phase error of OP (ethercat_diagnostics.cpp).
+  void fill_diagnostics(rt::BusDiagnostics& out) const noexcept override;
 
   StartupPhase phase() const noexcept { return phase_; }
   bool operational() const noexcept { return phase_ == StartupPhase::kOperational; }
@@ -142,6 +146,7 @@ class EthercatBus final : public Bus {
   void process_frame(const ParsedFrame& f, EventSink& events) noexcept;
   void advance_startup(rt::Nanos t_k, EventSink& events) noexcept;
   void fail_startup(int axis, EventSink& events) noexcept;
+  void track_dc_lock() noexcept;
   std::uint16_t expected_image_wkc() const noexcept;
 
   EthercatBusParams params_;
@@ -176,6 +181,7 @@ class EthercatBus final : public Bus {
   AlState al_request_ = AlState::kNone;
   std::uint64_t cycle_ = 0, phase_deadline_ = 0;
   std::uint32_t locked_cycles_ = 0;
+  bool dc_locked_ = false;  ///< in OP: |ε| below the lock threshold at the last sample
   bool activated_ = false;
   std::atomic<bool> ack_requested_{false};  // relaxed: a lone flag, no data published behind it
 };

@@ -47,6 +47,13 @@ void EthercatBus::fail_startup(int axis, EventSink& events) noexcept {
               static_cast<double>(diag_.al_code[i]), raw, 4);
 }
 
+void EthercatBus::track_dc_lock() noexcept {
+  if (phase_ != StartupPhase::kOperational) return;
+  const bool inside = std::abs(lock_.last_error_ns()) < static_cast<double>(params_.dc_lock_threshold_ns);
+  if (dc_locked_ && !inside) ++diag_.dc_lock_restarts;
+  dc_locked_ = inside;
+}
+
 void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcept {
   ++diag_.frames_returned;
   returned_ = true;
@@ -80,6 +87,7 @@ void EthercatBus::process_frame(const ParsedFrame& f, EventSink& events) noexcep
         const rt::Nanos now = mono_->now();
         lock_.update(ref, tx_master_, now, last_dc_mono_ != 0 ? tx_mono_ - last_dc_mono_ : 0, time_base_);
         last_dc_mono_ = tx_mono_;
+        track_dc_lock();
         break;
       }
       case Slot::kImage: image = &d; break;
@@ -185,6 +193,10 @@ void EthercatBus::advance_startup(rt::Nanos t_k, EventSink& events) noexcept {
         } else {
           phase_ = StartupPhase::kOperational;
           diag_.op_cycle = cycle_;
+          // The phase error is counted from OP on: what the lock holds in operation, not its
+          // pull-in during start-up.
+          lock_.reset_statistics();
+          dc_locked_ = true;
         }
       } else if (cycle_ > phase_deadline_ && !al_request_pending_) {
         fail_startup(0, events);

@@ -36,11 +36,6 @@ class Task final : public rt::CycleTask, public drivers::EventSink {
       if (s != drivers::cia402::DriveState::kOperationEnabled) image_.command[i].target_position_rad = image_.feedback[i].position_rad;
     }
     bus_.transmit(t.t_k, image_, *this);
-    // The phase error is counted from OP on: the lock has settled by then.
-    if (bus_.operational() && !counting_) {
-      counting_ = true;
-      bus_.dc_lock().reset_statistics();
-    }
     return !t.shutdown_requested;
   }
   bool fault = false;
@@ -48,7 +43,6 @@ class Task final : public rt::CycleTask, public drivers::EventSink {
  private:
   drivers::ethercat::EthercatBus& bus_;
   drivers::ProcessImage image_{};
-  bool counting_ = false;
 };
 
 }  // namespace
@@ -104,7 +98,7 @@ int main(int argc, char** argv) {
                   "  \"dc_phase_error_ns\": {\"mean\": %.0f, \"p99\": %lld, \"max\": %.0f},\n"
                   "  \"frames_lost\": %llu,\n  \"max_lost_in_row\": %u,\n  \"operational\": %s\n}\n",
                   period_us, static_cast<unsigned long long>(s.cycles), static_cast<long long>(s.wake_p99),
-                  static_cast<long long>(s.wake_max), lock.mean_error_ns(), static_cast<long long>(lock.histogram().percentile(0.99)),
+                  static_cast<long long>(s.wake_max), lock.mean_error_ns(), static_cast<long long>(lock.histogram().abs_percentile(0.99)),
                   lock.max_abs_error_ns(), static_cast<unsigned long long>(d.frames_lost), d.max_lost_in_row,
                   reached_op ? "true" : "false");
     if (!json.empty()) std::ofstream(json) << out;

@@ -21,6 +21,7 @@
 #include "dds/motion_client.hpp"
 #include "drivers/cia402/drive_state.hpp"
 #include "tools/motionctl/recording.hpp"
+#include "tools/motionctl/stats_view.hpp"
 
 namespace {
 
@@ -147,6 +148,13 @@ json status_json(const motion::dds::StateSample& s, const std::optional<motion::
                   {"law", stats->law},
                   {"version", stats->version},
                   {"config_hash", stats->config_hash}};
+    j["stats"]["buses"] = json::array();
+    for (const auto& b : stats->buses) {
+      json bus = motion::motionctl::bus_json(b);
+      // The histogram's bins are for `motionctl stats`; the status keeps the figures.
+      if (bus.contains("dc_phase_error_ns")) bus["dc_phase_error_ns"].erase("counts");
+      j["stats"]["buses"].push_back(std::move(bus));
+    }
   }
   return j;
 }
@@ -171,6 +179,7 @@ void print_status(const motion::dds::StateSample& s, const std::optional<motion:
   } else {
     std::printf("tcp      none (the group's robot has no kinematics)\n");
   }
+  if (stats) motion::motionctl::print_bus_lines(*stats);
 }
 
 // "X,Y,Z" → three numbers (m).
@@ -255,6 +264,7 @@ int main(int argc, char** argv) {
   app.add_option("--peer", g.peers, "initial peers (default 127.0.0.1)");
 
   auto* status = app.add_subcommand("status", "table of axes");
+  auto* stats_cmd = app.add_subcommand("stats", "motiond/stats: cycle timing, drops, and each bus's link (frames, DC phase error)");
   auto* watch = app.add_subcommand("watch", "live view, refreshed");
   double watch_interval = 0.5;
   int watch_count = 0;
@@ -359,6 +369,20 @@ int main(int argc, char** argv) {
         std::cout << status_json(st, stats).dump(2) << "\n";
       } else {
         print_status(st, stats);
+      }
+      return 0;
+    }
+    if (stats_cmd->parsed()) {
+      Session s(g, false);  // waits for motiond's stats
+      const auto stats = s.client().latest_stats();
+      if (!stats) {
+        std::cerr << "motionctl: motiond publishes no stats\n";
+        return kExitNoDaemon;
+      }
+      if (g.json) {
+        std::cout << motion::motionctl::stats_json(*stats).dump(2) << "\n";
+      } else {
+        motion::motionctl::print_stats(*stats);
       }
       return 0;
     }

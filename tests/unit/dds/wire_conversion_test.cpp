@@ -141,6 +141,67 @@ TEST(WireConversion, CompactedHistogramKeepsEveryCount) {
   EXPECT_EQ(total, h.count());
 }
 
+TEST(WireConversion, SignedHistogramKeepsEveryCountAtItsSignedBin) {
+  rt::SignedHistogram h(100);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> d(-400.0, 1500.0);
+  for (int i = 0; i < 20000; ++i) h.record(static_cast<rt::Nanos>(std::llround(d(rng))));
+  h.record(-1'000'000'000);  // underflow
+  SignedHistogramSummary s = from_wire(to_wire(h));
+  EXPECT_EQ(s.count, h.count());
+  EXPECT_EQ(s.underflow, 1u);
+  EXPECT_EQ(s.min, h.min());
+  EXPECT_EQ(s.p01, h.percentile(0.01));
+  EXPECT_EQ(s.abs_p99, h.abs_percentile(0.99));
+  EXPECT_LT(s.first_bin, 0) << "most of the values are negative";
+  std::uint64_t total = s.underflow + s.overflow;
+  for (std::size_t i = 0; i < rt::SignedHistogram::kBins; ++i) {
+    // The receiver's bin index n holds [n·bin_ns, (n+1)·bin_ns): the sender's bin with that lower edge.
+    const std::int64_t n = h.lower_edge(i) / s.bin_ns;
+    const std::int64_t at = n - s.first_bin;
+    const std::uint64_t got = at >= 0 && at < static_cast<std::int64_t>(s.counts.size()) ? s.counts[static_cast<std::size_t>(at)] : 0;
+    EXPECT_EQ(got, h.bin(i)) << "bin " << i;
+    total += got;
+  }
+  EXPECT_EQ(total, h.count());
+}
+
+TEST(WireConversion, StatsCarryEachBusBlockThroughCdr) {
+  BusReport ecat{"ecat0", "ethercat", {}};
+  ecat.figures.reported = true;
+  ecat.figures.frames_sent = 5000;
+  ecat.figures.frames_lost = 3;
+  ecat.figures.wkc_errors = 2;
+  ecat.figures.dc_lock_restarts = 1;
+  ecat.figures.slave_count = 2;
+  ecat.figures.slave_state = {0x08, 0x14};
+  ecat.figures.slave_state_code = {0x0000, 0x001B};
+  ecat.figures.dc = true;
+  for (int i = -50; i <= 70; ++i) ecat.figures.dc_phase_error.record(i * 37);
+  BusReport sim{"sim0", "sim", {}};
+  msg::Stats wire;
+  wire.buses().push_back(to_wire(ecat));
+  wire.buses().push_back(to_wire(sim));
+  const StatsSample back = from_wire(through_cdr<msg::StatsPubSubType>(wire));
+  ASSERT_EQ(back.buses.size(), 2u);
+  const BusDiagnosticsSample& e = back.buses[0];
+  EXPECT_EQ(e.name, "ecat0");
+  EXPECT_EQ(e.backend, "ethercat");
+  EXPECT_TRUE(e.reported);
+  EXPECT_EQ(e.frames_lost, 3u);
+  EXPECT_EQ(e.wkc_errors, 2u);
+  EXPECT_EQ(e.dc_lock_restarts, 1u);
+  EXPECT_EQ(e.slave_state, (std::vector<std::uint16_t>{0x08, 0x14}));
+  EXPECT_EQ(e.slave_state_code, (std::vector<std::uint16_t>{0x0000, 0x001B}));
+  EXPECT_TRUE(e.dc);
+  EXPECT_EQ(e.dc_phase_error.count, ecat.figures.dc_phase_error.count());
+  EXPECT_DOUBLE_EQ(e.dc_phase_error.mean, ecat.figures.dc_phase_error.mean());
+  EXPECT_EQ(e.dc_phase_error.abs_max, 70 * 37);
+  EXPECT_FALSE(back.buses[1].reported);
+  EXPECT_FALSE(back.buses[1].dc);
+  EXPECT_EQ(back.buses[1].dc_phase_error.count, 0u);
+}
+
 TEST(WireConversion, StateBatchOfFullSizeFitsItsType) {
   msg::StateBatch batch;
   for (int n = 0; n < 8; ++n) batch.axis_names().push_back(std::string(32, 'x'));

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "drivers/cia402/drive_state.hpp"
+#include "rt/latest_value.hpp"
 #include "tests/support/alloc_trap.hpp"
 #include "tests/unit/ethercat/ethercat_rig.hpp"
 
@@ -226,12 +228,44 @@ TEST(EthercatBus, WrongSlaveCountIsRefusedBeforeAnythingIsConfigured) {
   EXPECT_THROW(r.bus->activate(), std::runtime_error);
 }
 
+// The common diagnostics block against what the segment saw: every frame sent but the one in
+// flight came back or was lost; the slaves' AL states; the phase error counted from OP on, one
+// sample per returned frame, its mean the lock's own.
+TEST(EthercatBus, DiagnosticsBlockAccountsForEveryFrameAndTheOpPhaseError) {
+  Rig r(2);
+  r.start();
+  ASSERT_GE(r.run_to_op(), 0);
+  const std::uint64_t returned_at_op = r.bus->diagnostics().frames_returned;
+  for (int k = 0; k < 50; ++k) r.cycle();
+  r.segment.faults().drop_from = r.segment.cyclic_frames() + 1;
+  r.segment.faults().drop_count = 2;
+  for (int k = 0; k < 50; ++k) r.cycle();
+  rt::BusDiagnostics d;
+  r.bus->fill_diagnostics(d);
+  EXPECT_TRUE(d.reported);
+  EXPECT_EQ(d.frames_received + d.frames_lost + 1, d.frames_sent) << "each frame back or lost, but the one in flight";
+  EXPECT_GE(d.frames_lost, 2u);
+  EXPECT_EQ(d.max_lost_in_row, 2u);
+  EXPECT_EQ(d.wkc_errors, 0u);
+  ASSERT_EQ(d.slave_count, 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(al_state_of(d.slave_state[i]), AlState::kOp) << i;
+    EXPECT_EQ(d.slave_state_code[i], al_code::kNoError) << i;
+  }
+  ASSERT_TRUE(d.dc);
+  EXPECT_EQ(d.dc_phase_error.count(), d.frames_received - returned_at_op) << "from OP on, one sample per returned frame";
+  EXPECT_NEAR(d.dc_phase_error.mean(), r.bus->dc_lock().mean_error_ns(), 0.5) << "whole-ns samples of the lock's own";
+  EXPECT_LT(d.dc_phase_error.max_abs(), r.params.dc_lock_threshold_ns) << "locked as OP required";
+  EXPECT_EQ(d.dc_lock_restarts, 0u);
+}
+
 TEST(EthercatBus, CycleAllocatesNothing) {
   Rig r(2);
   r.start();
   ASSERT_GE(r.run_to_op(), 0);
   for (int k = 0; k < 10; ++k) r.cycle();
   test::Events ev;
+  auto diagnostics = std::make_unique<rt::LatestValue<rt::BusDiagnostics>>();
   std::uint64_t allocs = 0;
   {
     motion::test::AllocTrapScope trap;
@@ -239,12 +273,18 @@ TEST(EthercatBus, CycleAllocatesNothing) {
       const rt::Nanos mono = r.bus->mono_of(r.t_k);
       if (mono > r.clock.now()) r.clock.advance(mono - r.clock.now());
       r.bus->receive(r.t_k, r.image, ev);
+      // What the motion cycle does with the bus's figures: into a triple buffer's slot, published.
+      r.bus->fill_diagnostics(diagnostics->write_slot());
+      diagnostics->publish();
       r.bus->transmit(r.t_k, r.image, ev);
       r.t_k += r.params.period_ns;
     }
     allocs = motion::test::alloc_trap_count();
   }
   EXPECT_EQ(allocs, 0u);
+  rt::BusDiagnostics out;
+  ASSERT_TRUE(diagnostics->read(out));
+  EXPECT_GT(out.dc_phase_error.count(), 2000u) << "the copy the non-RT side reads holds the cycle's samples";
 }
 
 }  // namespace
