@@ -31,7 +31,7 @@ struct BusDiagnostics {
   bool dc = false;
   double dc_rate_ppm = 0.0;  ///< the lock's rate: our time base against CLOCK_MONOTONIC
   double dc_last_ns = 0.0;   ///< the latest sample
-  SignedHistogram dc_phase_error{100};
+  SignedHistogram dc_phase_error;  ///< a copy of the bus's own, its bin width included
 };
 
 }  // namespace motion::rt

@@ -21,7 +21,8 @@ class SignedHistogram {
   static constexpr std::size_t kBins = 2048;
   static constexpr std::int64_t kZeroBin = static_cast<std::int64_t>(kBins / 2);
 
-  explicit SignedHistogram(Nanos bin_ns = 100) noexcept : bin_ns_(bin_ns > 0 ? bin_ns : 1) {}
+  SignedHistogram() noexcept = default;  ///< 100 ns bins
+  explicit SignedHistogram(Nanos bin_ns) noexcept : bin_ns_(bin_ns > 0 ? bin_ns : 1) {}
 
   /// Adds one sample. RT-safe.
   void record(Nanos value) noexcept;
@@ -46,7 +47,7 @@ class SignedHistogram {
   Nanos abs_percentile(double p) const noexcept;
 
  private:
-  Nanos bin_ns_;
+  Nanos bin_ns_ = 100;
   std::uint64_t count_ = 0, underflow_ = 0, overflow_ = 0;
   Nanos sum_ = 0;
   Nanos min_ = std::numeric_limits<Nanos>::max();

@@ -30,6 +30,10 @@ struct DcLockParams {
 /// Allocation-free: RT-safe; loop thread only.
 class DcMasterLock {
  public:
+  /// 20 ns: fine against the sub-µs phase a lock on kernel stamps holds; the 2048 bins then span
+  /// ±20.48 µs, twice the clamp and the default lock threshold (beyond: counted, max exact).
+  static constexpr rt::Nanos kPhaseErrorBinNs = 20;
+
   DcMasterLock() = default;
   explicit DcMasterLock(const DcLockParams& p) noexcept : p_(p) {}
 
@@ -43,7 +47,7 @@ class DcMasterLock {
   double mean_error_ns() const noexcept { return n_ ? sum_ / static_cast<double>(n_) : 0.0; }
   double max_abs_error_ns() const noexcept { return max_abs_; }
   std::uint64_t samples() const noexcept { return n_; }
-  /// ε, signed, in 100 ns bins (rt::SignedHistogram: |ε| percentiles fold its two halves).
+  /// ε, signed, in kPhaseErrorBinNs bins (rt::SignedHistogram: |ε| percentiles fold its two halves).
   const rt::SignedHistogram& histogram() const noexcept { return hist_; }
   double integrator_rate() const noexcept { return integ_; }
   /// Forgets the statistics (not the lock), e.g. once converged.
@@ -54,7 +58,7 @@ class DcMasterLock {
   double integ_ = 0.0;
   double last_ = 0.0, sum_ = 0.0, max_abs_ = 0.0;
   std::uint64_t n_ = 0;
-  rt::SignedHistogram hist_{100};
+  rt::SignedHistogram hist_{kPhaseErrorBinNs};
 };
 
 }  // namespace motion::drivers::ethercat

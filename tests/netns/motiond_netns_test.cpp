@@ -8,7 +8,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
+#include <unistd.h>
 
+#include "drivers/ethercat/al_state.hpp"
+#include "drivers/ethercat/ethercat_bus_params.hpp"
 #include "tests/netns/netns_master.hpp"
 #include "tests/netns/veth_pair.hpp"
 #include "tests/support/subprocess.hpp"
@@ -48,8 +52,9 @@ class MotiondEthercat : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     sim_ = std::make_unique<test::BackgroundProcess>("/usr/sbin/ip", args, dir_ + "ecat_sim.log");
   }
-  /// The example with this pair's interface and without DDS (the namespace has no network).
-  std::string write_config() {
+  /// The example with this pair's interface; without DDS (the namespace has no network), or with
+  /// DDS on `dds_domain` over the master namespace's own loopback and shared memory.
+  std::string write_config(int dds_domain = -1) {
     std::string text = read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ethercat/two_drives.yaml");
     const auto replace = [&text](const std::string& key, const std::string& by) {
       const auto at = text.find(key);
@@ -57,7 +62,7 @@ class MotiondEthercat : public ::testing::Test {
       text.replace(at, key.size(), by);
     };
     replace("interface: ecat0", "interface: " + pair.master_if());
-    text += "dds:\n  enabled: false\n";
+    text += dds_domain < 0 ? std::string("dds:\n  enabled: false\n") : "dds:\n  domain_id: " + std::to_string(dds_domain) + "\n";
     const std::string path = dir_ + "two_drives.yaml";
     std::ofstream(path) << text;
     return path;
@@ -92,6 +97,19 @@ class MotiondEthercat : public ::testing::Test {
     }
     ADD_FAILURE() << "the machine never kept the premise (no frame lost before the test's events) in 3 runs";
     return o;
+  }
+
+  /// `motionctl --json stats` in the master's namespace, parsed (null when it failed).
+  nlohmann::json ctl_stats(int domain) {
+    const test::ProcessResult r = test::run_process(
+        "/usr/sbin/ip", {"netns", "exec", pair.master_ns(), bin_dir() + "/motionctl", "--domain", std::to_string(domain),
+                         "--timeout", "10", "--json", "stats"});
+    if (r.exit_code != 0) {
+      ADD_FAILURE() << "motionctl stats: " << r.output;
+      return nullptr;
+    }
+    const auto at = r.output.find('{');
+    return at == std::string::npos ? nlohmann::json(nullptr) : nlohmann::json::parse(r.output.substr(at), nullptr, false);
   }
 
   VethPair pair;
@@ -147,6 +165,68 @@ TEST_F(MotiondEthercat, LostFramesStopTheGroupWithTheirFault) {
   std::printf("[ figure ] motiond on EtherCAT: frames lost from bus cycle %d; bus fault and group stop in loop cycle %ld "
               "(%ld skipped periods in the run)\n",
               2500 - 1, cycle, skipped);
+}
+
+// motiond publishes the DC phase error on motiond/stats, read by motionctl over DDS in the master's
+// namespace (its own loopback and shared memory), with the slaves' clocks 100 ppm apart each way
+// from the master's. The bounds are the bus's own rules, not figures of a run:
+//  - |ε| p99 below dc_lock_threshold_ns: the lock the bus required for 50 cycles before it asked
+//    for OP is the lock it keeps in OP;
+//  - |mean ε| below one hop delay of the simulator: the lock is type 2, so a constant frequency
+//    offset (the drift) leaves no steady phase error; what is left of the mean must be finer than
+//    the smallest delay on the segment, one slave's port to the next.
+TEST_F(MotiondEthercat, PublishesTheDcPhaseErrorWithSlavesDrifting100ppm) {
+  const rt::Nanos hop_delay_ns = 1000;
+  const rt::Nanos threshold_ns = drivers::ethercat::EthercatBusParams{}.dc_lock_threshold_ns;
+  const int domain = 150 + static_cast<int>(getpid() % 80);
+  sh("ip -n " + pair.master_ns() + " link set lo up");
+  nlohmann::json stats;
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    sim_.reset();
+    start_sim({"--drift-ppm", "100,-100", "--hop-delay-ns", std::to_string(hop_delay_ns)});
+    const std::string log = dir_ + "motiond_dds.log";
+    test::BackgroundProcess daemon("/usr/sbin/ip",
+                                   {"netns", "exec", pair.master_ns(), bin_dir() + "/motiond", "--config", write_config(domain)},
+                                   log);
+    // OP comes within the first second (SYNC0 lead, 50 locked cycles, the ESM); stats go out once a
+    // second with the cycle's copy of every 1000 cycles.
+    std::this_thread::sleep_for(std::chrono::seconds(5));
+    stats = ctl_stats(domain);
+    EXPECT_EQ(daemon.terminate(), 0);
+    const long lost = first_lost_frame_fault(read_text(log));
+    if (lost < 0) break;
+    std::printf("[ load ] run %d: frames lost at loop cycle %ld, before the test's own events; the run is repeated\n", attempt,
+                lost);
+    if (attempt == 3) ADD_FAILURE() << "the machine never kept the premise (no frame lost) in 3 runs";
+  }
+  ASSERT_TRUE(stats.is_object());
+  ASSERT_EQ(stats["buses"].size(), 1u);
+  const nlohmann::json& bus = stats["buses"][0];
+  EXPECT_EQ(bus["name"], "ecat0");
+  EXPECT_EQ(bus["backend"], "ethercat");
+  ASSERT_TRUE(bus["reported"].get<bool>());
+  ASSERT_TRUE(bus["dc"].get<bool>());
+  ASSERT_EQ(bus["slaves"].size(), 2u);
+  for (const auto& sl : bus["slaves"]) EXPECT_EQ(sl["al_state"], "OP") << sl.dump();
+  // The cycle copies the figures after its receive(): by then every frame sent has come back or
+  // been counted lost, none is in flight.
+  EXPECT_EQ(bus["frames_received"].get<std::uint64_t>() + bus["frames_lost"].get<std::uint64_t>(),
+            bus["frames_sent"].get<std::uint64_t>());
+  const nlohmann::json& e = bus["dc_phase_error_ns"];
+  ASSERT_GT(e["count"].get<std::uint64_t>(), 2000u) << "seconds of OP at 1 kHz";
+  const double mean = e["mean"].get<double>();
+  const double abs_p99 = e["abs_p99"].get<double>();
+  // The histogram the subscriber gets adds up to the count.
+  std::uint64_t total = e["underflow"].get<std::uint64_t>() + e["overflow"].get<std::uint64_t>();
+  for (const auto& c : e["counts"]) total += c.get<std::uint64_t>();
+  EXPECT_EQ(total, e["count"].get<std::uint64_t>());
+  EXPECT_LT(std::abs(mean), static_cast<double>(hop_delay_ns)) << "mean " << mean << " ns";
+  EXPECT_LT(abs_p99, static_cast<double>(threshold_ns)) << "|p99| " << abs_p99 << " ns";
+  std::printf("[ figure ] motiond on EtherCAT, slaves at +100/-100 ppm: DC phase error on motiond/stats mean %.0f ns, p01 %lld ns, "
+              "p99 %lld ns, |p99| %.0f ns, |max| %lld ns over %llu cycles; rate %.2f ppm; lock restarts %llu; frames lost %llu\n",
+              mean, e["p01"].get<long long>(), e["p99"].get<long long>(), abs_p99, e["abs_max"].get<long long>(),
+              e["count"].get<unsigned long long>(), bus["dc_rate_ppm"].get<double>(),
+              bus["dc_lock_restarts"].get<unsigned long long>(), bus["frames_lost"].get<unsigned long long>());
 }
 
 }  // namespace

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# The figures of motiond itself on EtherCAT (config/examples/ethercat/two_drives.yaml against
+# motion-ecat-sim across a veth pair this script makes and removes; no frame leaves the pair):
+#  1. motiond's cycle wake latency at each period against cyclictest (rt-tests) at the same
+#     SCHED_FIFO priority and period, interleaved round by round so both see the same noise, and
+#     their ratio. Both reduced alike: p99 = upper edge of the 1 us bin holding the 99th percentile,
+#     max exact.
+#  2. the DC phase error (slaves' system time − motiond's t_k time base, counted from OP on) with
+#     the slaves drifting +100 / −100 ppm, from motiond's own histogram (--stats-json; the same
+#     figures motiond/stats carries): mean, |p99|, |max|.
+#  3. the time from a lost frame (motion-ecat-sim --drop F:N) to the group stop, from motiond's log:
+#     frame F is sent in loop cycle F − 1; the stop's cycle minus that, in cycles and on the t_k
+#     grid in us (cycles × period).
+# Every run counts: a round whose motiond lost frames it was not told to lose is printed with its
+# losses, not dropped.
+#
+# usage (root): tools/bench/motiond_ecat_figures.sh [rounds=3] [seconds_per_round=10] [priority=80] [periods_us="1000 250"]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+rounds=${1:-3}
+seconds=${2:-10}
+priority=${3:-80}
+periods=${4:-"1000 250"}
+sim=build/bin/motion-ecat-sim
+daemon=build/bin/motiond
+example=config/examples/ethercat/two_drives.yaml
+for tool in cyclictest jq; do command -v "$tool" >/dev/null || { echo "$tool not found (apt-get install rt-tests jq)" >&2; exit 1; }; done
+[ -x "$sim" ] && [ -x "$daemon" ] || { echo "build motion-ecat-sim and motiond first" >&2; exit 1; }
+[ "$(id -u)" = 0 ] || { echo "needs root (network namespaces, AF_PACKET, SCHED_FIFO)" >&2; exit 1; }
+
+ns_m="mecat-$$-fig-m" ns_s="mecat-$$-fig-s" if_m="ecfm$(($$ % 10000))" if_s="ecfs$(($$ % 10000))"
+work=$(mktemp -d)
+sim_pid=""
+cleanup() {
+  [ -n "$sim_pid" ] && kill "$sim_pid" 2>/dev/null && wait "$sim_pid" 2>/dev/null || true
+  ip netns del "$ns_m" 2>/dev/null || true
+  ip netns del "$ns_s" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+ip netns add "$ns_m"
+ip netns add "$ns_s"
+ip link add "$if_m" netns "$ns_m" type veth peer name "$if_s" netns "$ns_s"
+for pair in "$ns_m $if_m" "$ns_s $if_s"; do
+  set -- $pair
+  ip netns exec "$1" sysctl -q -w "net.ipv6.conf.$2.disable_ipv6=1"
+  ip -n "$1" link set "$2" up
+done
+
+# The example at period P, on this pair's interface, at the given priority, without DDS.
+config_for() {
+  sed -e "s/interface: ecat0/interface: $if_m/" -e "s/^  period_us: 1000\$/  period_us: $1\n  priority: $priority/" \
+    "$example" > "$work/cfg$1.yaml"
+  printf 'dds:\n  enabled: false\n' >> "$work/cfg$1.yaml"
+  echo "$work/cfg$1.yaml"
+}
+start_sim() {
+  ip netns exec "$ns_s" "$sim" --interface "$if_s" --slaves 2 --drift-ppm 100,-100 --priority $((priority - 10)) "$@" \
+    2>"$work/sim.log" &
+  sim_pid=$!
+  sleep 0.3
+}
+stop_sim() { kill "$sim_pid"; wait "$sim_pid" 2>/dev/null || true; sim_pid=""; }
+cyclictest_p99_max() {
+  cyclictest -m -q -p "$priority" -i "$1" -l "$2" -t 1 -h 20000 > "$work/c.txt"
+  awk '
+    /^[0-9]/ {bin[$1+0]=$2+0; n+=$2; if ($1+0 > top) top=$1+0}
+    /# Max Latencies/ {max=$4+0}
+    END {need=0.99*n; s=0; for (b=0; b<=top; b++) {s+=bin[b]; if (s>=need) {print b+1, max; exit}}}' "$work/c.txt"
+}
+
+echo "motiond on EtherCAT ($example), 2 simulated slaves at +100/-100 ppm, SCHED_FIFO $priority, $rounds rounds of $seconds s"
+for period_us in $periods; do
+  cfg=$(config_for "$period_us")
+  loops=$((seconds * 1000000 / period_us))
+  total_m99=0 total_mmax=0 total_c99=0 total_cmax=0
+  echo "period $period_us us"
+  printf "%-6s %12s %14s %12s %14s %34s %6s %6s\n" round "motiond p99" "cyclictest p99" "motiond max" "cyclictest max" \
+    "DC phase mean/|p99|/|max| (ns)" lost faults
+  for r in $(seq 1 "$rounds"); do
+    start_sim
+    ip netns exec "$ns_m" "$daemon" --config "$cfg" --duration "$seconds" --stats-json "$work/m.json" >"$work/m$r.log" 2>&1 || true
+    stop_sim
+    m99=$(( $(jq '.wake_latency_ns.p99' "$work/m.json") / 1000 ))
+    mmax=$(( $(jq '.wake_latency_ns.max' "$work/m.json") / 1000 ))
+    dc=$(jq -r '.buses[0].dc_phase_error_ns | "\(.mean | round)/\(.abs_p99)/\(.abs_max)"' "$work/m.json")
+    lost=$(jq '.buses[0].frames_lost' "$work/m.json")
+    faults=$(jq '.faults' "$work/m.json")
+    read -r c99 cmax < <(cyclictest_p99_max "$period_us" "$loops")
+    printf "%-6s %9d us %11d us %9d us %11d us %34s %6s %6s\n" "$r" "$m99" "$c99" "$mmax" "$cmax" "$dc" "$lost" "$faults"
+    total_m99=$((total_m99 + m99)); total_mmax=$((total_mmax + mmax))
+    total_c99=$((total_c99 + c99)); total_cmax=$((total_cmax + cmax))
+  done
+  awk -v a="$total_m99" -v b="$total_c99" -v c="$total_mmax" -v d="$total_cmax" -v p="$period_us" 'BEGIN {
+    printf "ratio motiond/cyclictest at %d us (sums over rounds): p99 %.2f, max %.2f\n", p, a/(b>0?b:1), c/(d>0?d:1) }'
+done
+
+# Lost frames: 10 from frame F on, well after OP and within the program.
+for period_us in $periods; do
+  cfg=$(config_for "$period_us")
+  drop_at=$((2500 * 1000 / period_us))
+  echo "lost frames at $period_us us: motion-ecat-sim --drop $drop_at:10 (frame $drop_at is sent in loop cycle $((drop_at - 1)))"
+  for r in $(seq 1 "$rounds"); do
+    start_sim --drop "$drop_at:10"
+    ip netns exec "$ns_m" "$daemon" --config "$cfg" --duration 4 --stats-json "$work/l.json" >"$work/l$r.log" 2>&1 || true
+    stop_sim
+    fault=$(grep -o '\[cycle [0-9]*\] [^]]*fault frame_lost' "$work/l$r.log" | head -1 | sed 's/\[cycle \([0-9]*\)\].*/\1/' || true)
+    stopc=$(grep -o '\[cycle [0-9]*\] group [^ ]* state enabled -> stopping' "$work/l$r.log" | head -1 | sed 's/\[cycle \([0-9]*\)\].*/\1/' || true)
+    first=$(grep -o '\[cycle [0-9]*\] [^]]*fault [a-z_]*' "$work/l$r.log" | head -1 || true)
+    if [ -z "$stopc" ]; then
+      echo "round $r: no group stop in the log (first fault: ${first:-none})"
+      continue
+    fi
+    n=$((stopc - (drop_at - 1)))
+    echo "round $r: frame_lost fault in cycle ${fault:-?}, group stop in cycle $stopc: $n cycles = $((n * period_us)) us after the first lost frame was sent (first fault logged: $first; skipped periods $(jq '.skipped_cycles' "$work/l.json"))"
+  done
+done
