@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -227,6 +229,55 @@ TEST_F(MotiondEthercat, PublishesTheDcPhaseErrorWithSlavesDrifting100ppm) {
               mean, e["p01"].get<long long>(), e["p99"].get<long long>(), abs_p99, e["abs_max"].get<long long>(),
               e["count"].get<unsigned long long>(), bus["dc_rate_ppm"].get<double>(),
               bus["dc_lock_restarts"].get<unsigned long long>(), bus["frames_lost"].get<unsigned long long>());
+}
+
+// Wireshark's EtherCAT dissector over a capture of motiond itself driving the simulated slaves
+// (the master's end of the pair, set-up and cycle): no malformed frame, nothing but EtherCAT, CoE
+// during set-up, and the cyclic LRW cross-checked against motiond's own counters: every cyclic
+// frame carries one LRW and passes the capture point out and, unless lost, back; a frame that
+// came back too late is counted bad by motiond and still seen here.
+TEST_F(MotiondEthercat, TsharkDecodesACaptureOfMotiondWithoutMalformedFrames) {
+  if (std::system("command -v tshark >/dev/null && command -v dumpcap >/dev/null") != 0) {
+    GTEST_SKIP() << "tshark not installed (tools/setup-debian.sh installs it)";
+  }
+  const std::string pcap = dir_ + "capture.pcapng";
+  std::remove(pcap.c_str());
+  test::BackgroundProcess dump("/usr/sbin/ip", {"netns", "exec", pair.master_ns(), "dumpcap", "-q", "-i", pair.master_if(), "-w", pcap},
+                               pcap + ".log");
+  for (int i = 0; i < 100 && !std::ifstream(pcap).good(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  start_sim();
+  const test::ProcessResult r = run_motiond(2.0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  dump.terminate();
+  const nlohmann::json bus = stats()["buses"][0];
+  const auto count = [&](const std::string& filter) {
+    const std::string cmd = "tshark -r " + pcap + " -Y '" + filter + "' 2>/dev/null | wc -l";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    long n = -1;
+    if (p != nullptr && std::fscanf(p, "%ld", &n) != 1) n = -1;
+    if (p != nullptr) ::pclose(p);
+    return n;
+  };
+  const long all = count("frame");
+  const long malformed = count("_ws.malformed || _ws.expert.severity == error");
+  const long foreign = count("not ecatf");
+  const long lrw = count("ecat.cmd == 12");
+  const long coe = count("ecat_mailbox.coe");
+  const long sent = bus["frames_sent"].get<long>(), received = bus["frames_received"].get<long>();
+  const long bad = bus["bad_frames"].get<long>();
+  std::printf("[ diag ] capture of motiond: %ld frames, %ld malformed, %ld not EtherCAT, %ld with LRW (motiond: %ld sent, %ld back, "
+              "%ld bad), %ld with CoE\n",
+              all, malformed, foreign, lrw, sent, received, bad, coe);
+  ASSERT_GT(sent, 0);
+  EXPECT_EQ(malformed, 0);
+  EXPECT_EQ(foreign, 0) << "nothing but EtherCAT on the pair";
+  EXPECT_GE(lrw, sent + received) << "every cyclic frame out, and back unless lost";
+  // Beyond that only frames back too late, and the last cycle's, back after the loop stopped.
+  EXPECT_LE(lrw, sent + received + bad + 1);
+  // Set-up writes each drive's PDO mapping by SDO: at least one request and its response per slave.
+  EXPECT_GE(coe, 2 * 2);
 }
 
 }  // namespace

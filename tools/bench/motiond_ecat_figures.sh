@@ -61,6 +61,8 @@ start_sim() {
   sleep 0.3
 }
 stop_sim() { kill "$sim_pid"; wait "$sim_pid" 2>/dev/null || true; sim_pid=""; }
+# The loop cycle of the first log line of motiond's last lost-frame run that matches $1.
+cycle_of() { grep -o "\[cycle [0-9]*\] $1" "$work/l.log" | head -1 | sed 's/\[cycle \([0-9]*\)\].*/\1/'; }
 cyclictest_p99_max() {
   cyclictest -m -q -p "$priority" -i "$1" -l "$2" -t 1 -h 20000 > "$work/c.txt"
   awk '
@@ -95,23 +97,39 @@ for period_us in $periods; do
     printf "ratio motiond/cyclictest at %d us (sums over rounds): p99 %.2f, max %.2f\n", p, a/(b>0?b:1), c/(d>0?d:1) }'
 done
 
-# Lost frames: 10 from frame F on, well after OP and within the program.
+# Lost frames: 10 from frame F on, well after OP and within the program. A run counts if no
+# frame_lost fault came before frame F could be missed (a loaded machine without PREEMPT_RT can
+# hold the veth's soft interrupts for three periods); up to three runs per round, each repeat said.
+limit=$(sed -n 's/^ *lost_frame_limit: \([0-9]*\)/\1/p' "$example")
 for period_us in $periods; do
   cfg=$(config_for "$period_us")
   drop_at=$((2500 * 1000 / period_us))
-  echo "lost frames at $period_us us: motion-ecat-sim --drop $drop_at:10 (frame $drop_at is sent in loop cycle $((drop_at - 1)))"
+  echo "lost frames at $period_us us: motion-ecat-sim --drop $drop_at:10 (frame $drop_at is sent in loop cycle $((drop_at - 1)); lost_frame_limit $limit)"
   for r in $(seq 1 "$rounds"); do
-    start_sim --drop "$drop_at:10"
-    ip netns exec "$ns_m" "$daemon" --config "$cfg" --duration 4 --stats-json "$work/l.json" >"$work/l$r.log" 2>&1 || true
-    stop_sim
-    fault=$(grep -o '\[cycle [0-9]*\] [^]]*fault frame_lost' "$work/l$r.log" | head -1 | sed 's/\[cycle \([0-9]*\)\].*/\1/' || true)
-    stopc=$(grep -o '\[cycle [0-9]*\] group [^ ]* state enabled -> stopping' "$work/l$r.log" | head -1 | sed 's/\[cycle \([0-9]*\)\].*/\1/' || true)
-    first=$(grep -o '\[cycle [0-9]*\] [^]]*fault [a-z_]*' "$work/l$r.log" | head -1 || true)
-    if [ -z "$stopc" ]; then
-      echo "round $r: no group stop in the log (first fault: ${first:-none})"
+    kept=""
+    for attempt in 1 2 3; do
+      start_sim --drop "$drop_at:10"
+      ip netns exec "$ns_m" "$daemon" --config "$cfg" --duration 4 --stats-json "$work/l.json" >"$work/l.log" 2>&1 || true
+      stop_sim
+      fault=$(cycle_of '[^]]*fault frame_lost' || true)
+      stopc=$(cycle_of 'group [^ ]* state enabled -> stopping' || true)
+      if [ -n "$fault" ] && [ "$fault" -lt $((drop_at - 1 + limit)) ]; then
+        echo "[ load ] round $r run $attempt: frame_lost fault in loop cycle $fault, before the injection could cause it; the run is repeated"
+        continue
+      fi
+      kept=yes
+      break
+    done
+    if [ -z "$kept" ]; then
+      echo "round $r: no run kept the premise in 3 runs (no figure)"
+      continue
+    fi
+    skipped=$(jq '.skipped_cycles' "$work/l.json")
+    if [ -z "$stopc" ] || [ -z "$fault" ]; then
+      echo "round $r: no frame_lost fault or no group stop in the log (first fault: $(cycle_of '[^]]*fault [a-z_]*' || echo none))"
       continue
     fi
     n=$((stopc - (drop_at - 1)))
-    echo "round $r: frame_lost fault in cycle ${fault:-?}, group stop in cycle $stopc: $n cycles = $((n * period_us)) us after the first lost frame was sent (first fault logged: $first; skipped periods $(jq '.skipped_cycles' "$work/l.json"))"
+    echo "round $r: frame_lost fault in loop cycle $fault, group stop in cycle $stopc: $n cycles = $((n * period_us)) us on the t_k grid after the first lost frame was sent ($skipped periods skipped in the run: the loop's cycle count runs that much ahead of the frames at most)"
   done
 done
