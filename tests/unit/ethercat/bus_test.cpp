@@ -3,6 +3,7 @@
 // bound the protocol gives it, counted in cycles.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -86,6 +87,34 @@ TEST(EthercatBus, CspFollowsTheTargetThroughTheProcessImage) {
   // 0.5 rad at 1 Hz moves π rad/s at most: one cycle of it is 3.1 mrad; allow the drive's own lag.
   EXPECT_LT(worst, 0.02);
   EXPECT_TRUE(r.image.feedback[0].fresh);
+  EXPECT_EQ(r.events.size(), 0u);
+}
+
+// CSV: the default mapping carries 60FFh, and the drive's own PI velocity loop (integral action:
+// no steady error against its friction) holds the commanded speed; the position it reports then
+// advances by v·Δt.
+TEST(EthercatBus, CsvHoldsTheTargetVelocityThroughTheProcessImage) {
+  Rig r(2, OperatingMode::kCyclicSyncVelocity);
+  r.on_command = [](Rig& g) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const bool on = cia402::decode_state(g.image.feedback[i].statusword) == DriveState::kOperationEnabled;
+      g.image.command[i].target_velocity_rad_s = on ? 2.0 : 0.0;
+    }
+  };
+  r.start();
+  ASSERT_GE(r.run_to_op(), 0);
+  // 1.5 s: many times the PI's integral time kp/ki = 3.1/60 s.
+  for (int k = 0; k < 1500; ++k) r.cycle();
+  std::array<double, 2> q0{};
+  for (std::size_t i = 0; i < 2; ++i) q0[i] = r.image.feedback[i].position_rad;
+  const int n = 500;
+  for (int k = 0; k < n; ++k) r.cycle();
+  const double dt = n * rt::to_seconds(r.params.period_ns);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(r.image.feedback[i].mode_display, OperatingMode::kCyclicSyncVelocity) << i;
+    EXPECT_NEAR(r.image.feedback[i].velocity_rad_s, 2.0, 0.01 * 2.0) << i;
+    EXPECT_NEAR(r.image.feedback[i].position_rad - q0[i], 2.0 * dt, 0.01 * 2.0 * dt) << i;
+  }
   EXPECT_EQ(r.events.size(), 0u);
 }
 
