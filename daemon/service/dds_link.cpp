@@ -271,7 +271,7 @@ void DdsLink::tick() {
   report->stamp = now;
   report->period = loop_.config().period_ns;
   loop_.read_full_stats(report->loop);  // unchanged when nothing new: the last copy stays
-  // Unchanged when nothing new: the last copy stays.
+  // Each bus's newest copy, as for the loop's.
   for (std::size_t i = 0; i < report->buses.size() && i < cycle_.bus_count(); ++i) cycle_.read_diagnostics(i, report->buses[i].figures);
   report->drops.state = cycle_.samples().dropped();
   report->drops.event = cycle_.events().dropped();

@@ -97,13 +97,14 @@ for period_us in $periods; do
     printf "ratio motiond/cyclictest at %d us (sums over rounds): p99 %.2f, max %.2f\n", p, a/(b>0?b:1), c/(d>0?d:1) }'
 done
 
-# Lost frames: 10 from frame F on, well after OP and within the program. A run counts if no
+# Lost frames: 10 from frame F on, 0.5 s in: after OP and the group's enable (tens of cycles), within
+# the program, and early, so that a loaded machine has less time to fault the bus first. A run counts if no
 # frame_lost fault came before frame F could be missed (a loaded machine without PREEMPT_RT can
 # hold the veth's soft interrupts for three periods); up to three runs per round, each repeat said.
 limit=$(sed -n 's/^ *lost_frame_limit: \([0-9]*\)/\1/p' "$example")
 for period_us in $periods; do
   cfg=$(config_for "$period_us")
-  drop_at=$((2500 * 1000 / period_us))
+  drop_at=$((500000 / period_us))
   echo "lost frames at $period_us us: motion-ecat-sim --drop $drop_at:10 (frame $drop_at is sent in loop cycle $((drop_at - 1)); lost_frame_limit $limit)"
   for r in $(seq 1 "$rounds"); do
     kept=""
