@@ -202,6 +202,7 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
     for (const auto& a : g.impedance.axes) impedance_inertia_.push_back(a.inertia);
   }
   last_position_.setZero(static_cast<Eigen::Index>(axis_count_));
+  for (const config::BusConfig& b : config.buses) report_->buses.push_back({b.name, std::string(config::word_of(b.backend)), {}});
   dds_ = std::make_unique<dds::MotiondDds>(setup, handler, observer);
   spdlog::info("dds: domain {}, publishing motiond/state, motiond/stats, motiond/events, rt/joint_states",
                config.dds.domain_id);
@@ -347,6 +348,8 @@ void DdsLink::tick() {
   report->stamp = now;
   report->period = loop_.config().period_ns;
   loop_.read_full_stats(report->loop);  // unchanged when nothing new: the last copy stays
+  // Each bus's newest copy, as for the loop's.
+  for (std::size_t i = 0; i < report->buses.size() && i < cycle_.bus_count(); ++i) cycle_.read_diagnostics(i, report->buses[i].figures);
   report->drops.state = cycle_.samples().dropped();
   report->drops.event = cycle_.events().dropped();
   report->drops.command = commands_dropped_;
