@@ -30,8 +30,13 @@ using config::test::replace_once;
 const std::string kName = MOTION_CONFIG_SOURCE_DIR "/examples/t.yaml";
 const std::string kRobots = MOTION_CONFIG_SOURCE_DIR "/robots/";
 
-// The UR5 example: the plant is the loaded arm, the laws hold the data sheet's model.
-std::string example() { return read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ur5_ctc.yaml"); }
+// The UR5 example made a machine apart from its model: the plant is the loaded arm, the laws
+// hold the data sheet's model.
+std::string example() {
+  const std::string text = read_text(MOTION_CONFIG_SOURCE_DIR "/examples/ur5_ctc.yaml");
+  return replace_once(replace_once(text, "robot: ../robots/ur5.urdf", "robot: ../robots/ur5_loaded.urdf"), "    law: ctc\n",
+                      "    law: ctc\n    model: ../robots/ur5.urdf\n");
+}
 
 config::Config load(const std::string& yaml) { return config::load_string(yaml, kName, config_checks()); }
 
@@ -115,7 +120,7 @@ TEST(GroupModel, FrictionFeedforwardTakesTheModelsFriction) {
   // ur5_loaded.urdf states each joint's <dynamics>; as the model it is what the law knows.
   const std::string swapped = replace_once(with_model("../robots/ur5_loaded.urdf"), "robot: ../robots/ur5_loaded.urdf",
                                           "robot: ../robots/ur5.urdf");
-  const config::Config c = load(replace_once(swapped, "    law: ctc\n", "    law: ctc\n    friction_feedforward: true\n"));
+  const config::Config c = load(swapped);
   ASSERT_TRUE(c.groups[0].friction_feedforward);
   const control::ChainModel file = control::load_urdf(kRobots + "ur5_loaded.urdf");
   const LawInputs in = law_inputs(c, c.groups[0]);
@@ -125,7 +130,7 @@ TEST(GroupModel, FrictionFeedforwardTakesTheModelsFriction) {
     EXPECT_NE(in.friction.friction.joint[i].coulomb_nm, c.axes[static_cast<std::size_t>(i)].friction.coulomb_nm) << i;
   }
   // Without a model of its own the feedforward takes the axes' friction.
-  const config::Config own = load(replace_once(example(), "    model: ../robots/ur5.urdf\n", "    friction_feedforward: true\n"));
+  const config::Config own = load(replace_once(example(), "    model: ../robots/ur5.urdf\n", ""));
   const LawInputs axes = law_inputs(own, own.groups[0]);
   EXPECT_EQ(axes.friction.friction.joint[0].coulomb_nm, own.axes[0].friction.coulomb_nm);
 }
