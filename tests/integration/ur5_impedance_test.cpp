@@ -37,6 +37,7 @@
 #include "daemon/assembly/plant_factory.hpp"
 #include "drivers/sim/sim_bus.hpp"
 #include "rt/clock.hpp"
+#include "rt/sanitizer.hpp"
 #include "tests/integration/scripted_task.hpp"
 
 namespace motion {
@@ -44,9 +45,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPeriod = 1e-3;
-constexpr std::uint64_t kForceOnCycle = 20'000;    // 20 s: the rest force measured over 15-20 s
-constexpr std::uint64_t kForceOffCycle = 120'000;  // the force target held 20-120 s
-constexpr std::uint64_t kCycles = 180'000;         // three minutes
+// Under a sanitizer the arm's dynamics run some twenty times slower, so the phases shrink to
+// what their steady states need (the claim of minutes is the plain build's).
+constexpr bool kSanitized = MOTION_ASAN || MOTION_TSAN;
+constexpr std::uint64_t kForceOnCycle = kSanitized ? 10'000 : 20'000;    // the rest force over its last 5 s
+constexpr std::uint64_t kForceOffCycle = kSanitized ? 25'000 : 120'000;  // the force target held until then
+constexpr std::uint64_t kCycles = kSanitized ? 35'000 : 180'000;         // three minutes
 constexpr double kForceTarget = 15.0;              // N, above the rest force: the loop presses harder
 constexpr double kAverage_s = 5.0;                 // the last seconds of each phase are its steady state
 
