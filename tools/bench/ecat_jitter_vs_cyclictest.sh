@@ -19,24 +19,8 @@ command -v cyclictest >/dev/null || { echo "cyclictest not found: apt-get instal
 [ -x "$sim" ] && [ -x "$master" ] || { echo "build motion-ecat-sim and motion-ecat-cycle first" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || { echo "needs root (network namespaces, AF_PACKET, SCHED_FIFO)" >&2; exit 1; }
 
-ns_m="mecat-$$-bench-m" ns_s="mecat-$$-bench-s" if_m="ecbm$(($$ % 10000))" if_s="ecbs$(($$ % 10000))"
-work=$(mktemp -d)
-sim_pid=""
-cleanup() {
-  [ -n "$sim_pid" ] && kill "$sim_pid" 2>/dev/null && wait "$sim_pid" 2>/dev/null || true
-  ip netns del "$ns_m" 2>/dev/null || true
-  ip netns del "$ns_s" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-ip netns add "$ns_m"
-ip netns add "$ns_s"
-ip link add "$if_m" netns "$ns_m" type veth peer name "$if_s" netns "$ns_s"
-for pair in "$ns_m $if_m" "$ns_s $if_s"; do
-  set -- $pair
-  ip netns exec "$1" sysctl -q -w "net.ipv6.conf.$2.disable_ipv6=1"
-  ip -n "$1" link set "$2" up
-done
+. "$(dirname "$0")/ecat_veth_pair.sh"
+ecat_veth_pair bench b
 
 field() { sed -n "s/.*\"$2\": {[^}]*\"$3\": \([-0-9.]*\).*/\1/p" "$1"; }
 scalar() { sed -n "s/.*\"$2\": \([0-9]*\).*/\1/p" "$1"; }
