@@ -17,6 +17,7 @@
 #include "drivers/ethercat/ethercat_bus_params.hpp"
 #include "tests/netns/netns_master.hpp"
 #include "tests/netns/veth_pair.hpp"
+#include "tests/netns/tshark_count.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace motion::netns {
@@ -252,14 +253,7 @@ TEST_F(MotiondEthercat, TsharkDecodesACaptureOfMotiondWithoutMalformedFrames) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   dump.terminate();
   const nlohmann::json bus = stats()["buses"][0];
-  const auto count = [&](const std::string& filter) {
-    const std::string cmd = "tshark -r " + pcap + " -Y '" + filter + "' 2>/dev/null | wc -l";
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    long n = -1;
-    if (p != nullptr && std::fscanf(p, "%ld", &n) != 1) n = -1;
-    if (p != nullptr) ::pclose(p);
-    return n;
-  };
+  const auto count = [&](const std::string& filter) { return test::tshark_count(pcap, filter); };
   const long all = count("frame");
   const long malformed = count("_ws.malformed || _ws.expert.severity == error");
   const long foreign = count("not ecatf");
