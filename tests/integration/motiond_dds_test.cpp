@@ -16,6 +16,7 @@
 
 #include "config/loader.hpp"
 #include "rt/sanitizer.hpp"
+#include "tests/support/dds_domain.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ void replace(std::string& text, const std::string& from, const std::string& to) 
 class MotiondDds : public ::testing::Test {
  protected:
   void SetUp() override {
-    domain_ = std::to_string(100 + getpid() % 100);
+    domain_ = std::to_string(motion::test::reserved_dds_domain());
     std::string text(motion::config::embedded_default_yaml());
     replace(text, "domain_id: 0", "domain_id: " + domain_);
     replace(text, "program:\n  enabled: true", "program:\n  enabled: false");
@@ -199,7 +200,7 @@ class MotiondImpedanceDds : public MotiondDds {
       // longer one breaks the example's own discrete-time rule; the unsanitized build runs it.
       GTEST_SKIP() << "the UR5 impedance example needs an unsanitized build to keep its 1 ms period";
     }
-    domain_ = std::to_string(100 + (getpid() + 25) % 100);
+    domain_ = std::to_string(motion::test::reserved_dds_domain());
     std::ifstream in(std::string(MOTION_EXAMPLES_DIR) + "/ur5_impedance.yaml");
     std::ostringstream buffer;
     buffer << in.rdbuf();
@@ -264,7 +265,7 @@ TEST_F(MotiondImpedanceDds, GainsAndForceTargetsAreCheckedByTheLawsRulesAndTheSt
 class MotiondDeltaDds : public MotiondDds {
  protected:
   void SetUp() override {
-    domain_ = std::to_string(100 + (getpid() + 50) % 100);
+    domain_ = std::to_string(motion::test::reserved_dds_domain());
     std::ifstream in(std::string(MOTION_EXAMPLES_DIR) + "/delta_circle.yaml");
     std::ostringstream buffer;
     buffer << in.rdbuf();

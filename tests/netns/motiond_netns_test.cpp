@@ -18,6 +18,7 @@
 #include "tests/netns/netns_master.hpp"
 #include "tests/netns/veth_pair.hpp"
 #include "tests/netns/tshark_count.hpp"
+#include "tests/support/dds_domain.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace motion::netns {
@@ -181,7 +182,7 @@ TEST_F(MotiondEthercat, LostFramesStopTheGroupWithTheirFault) {
 TEST_F(MotiondEthercat, PublishesTheDcPhaseErrorWithSlavesDrifting100ppm) {
   const rt::Nanos hop_delay_ns = 1000;
   const rt::Nanos threshold_ns = drivers::ethercat::EthercatBusParams{}.dc_lock_threshold_ns;
-  const int domain = 150 + static_cast<int>(getpid() % 80);
+  const int domain = motion::test::reserved_dds_domain();
   sh("ip -n " + pair.master_ns() + " link set lo up");
   nlohmann::json stats;
   for (int attempt = 1; attempt <= 3; ++attempt) {

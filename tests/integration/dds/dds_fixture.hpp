@@ -9,6 +9,7 @@
 
 #include "dds/motion_client.hpp"
 #include "fake_motiond.hpp"
+#include "tests/support/dds_domain.hpp"
 
 namespace motion::dds::testing {
 
@@ -56,7 +57,7 @@ class DdsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     force_inter_process_delivery();
-    domain_ = unique_domain_id();
+    domain_ = motion::test::reserved_dds_domain();
   }
 
   void start_daemon(TelemetryConfig telemetry = fast_stats()) {

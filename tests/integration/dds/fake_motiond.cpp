@@ -1,7 +1,6 @@
 #include "fake_motiond.hpp"
 
 #include <time.h>
-#include <unistd.h>
 
 #include <cmath>
 
@@ -14,12 +13,6 @@ rt::Nanos now_ns() {
   return static_cast<rt::Nanos>(ts.tv_sec) * rt::kNanosPerSecond + ts.tv_nsec;
 }
 }  // namespace
-
-int unique_domain_id() {
-  // Domain ids map to UDP ports (7400 + 250·d); 0..232 are valid. ctest runs every TEST in a
-  // process of its own, so the pid separates concurrent runs.
-  return 1 + static_cast<int>(::getpid() % 200);
-}
 
 FakeMotiond::FakeMotiond(Options options) : options_(std::move(options)), n_(options_.axes.size()) {
   q_.assign(n_, 0.0);

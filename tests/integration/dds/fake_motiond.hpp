@@ -79,7 +79,5 @@ class FakeMotiond {
   std::thread thread_;
 };
 
-/// A domain id for this test process: distinct between concurrently running test processes.
-int unique_domain_id();
 
 }  // namespace motion::dds::testing

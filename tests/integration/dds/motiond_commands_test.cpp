@@ -18,7 +18,7 @@ namespace {
 constexpr double kPeriodS = 1e-3;  // the embedded default's rt.period_us
 
 TEST_F(RealMotiond, NoDaemonMeansATimeoutNotAHang) {
-  Participant p(participant(101 + static_cast<int>(getpid() % 120), "alone"));
+  Participant p(participant(motion::test::reserved_dds_domain(), "alone"));
   MotionClient c(p, MotionClient::Options{});
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_FALSE(c.wait_for_daemon(300 * rt::kNanosPerMilli));

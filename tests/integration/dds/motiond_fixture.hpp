@@ -18,6 +18,7 @@
 
 #include "config/loader.hpp"
 #include "dds/motion_client.hpp"
+#include "tests/support/dds_domain.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace motion::dds::testing {
@@ -53,7 +54,7 @@ class RealMotiond : public ::testing::Test {
   /// The embedded default (a 2-link arm, PID, 1 kHz) without its demonstration program, on this
   /// test's domain, with computed torque prepared beside PID; `edits` (from → to) on top.
   void start_daemon(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-    domain_ = 101 + static_cast<int>(getpid() % 120);
+    domain_ = motion::test::reserved_dds_domain();
     std::string yaml(config::embedded_default_yaml());
     replace(yaml, "domain_id: 0", "domain_id: " + std::to_string(domain_));
     replace(yaml, "program:\n  enabled: true", "program:\n  enabled: false");
