@@ -165,44 +165,47 @@ int run_simulate(const SimulateOptions& o) {
   setup.seed = o.seed;
   setup.noise_seed = o.seed;
   setup.acceleration_limit_rad_s2 = limits.acceleration_rad_s2;
-  // The excitation runs' law does not lean on the nominal inertia: PID gains on each joint's
-  // inertia bound (the nominal arm carrying the payload bound), the nominal model's gravity and
-  // inertia diagonal as feedforward.
-  setup.law = Law::kPid;
+  // The excitation runs' law: computed torque with an integral, on the nominal model carrying
+  // the payload bound. The law's inertia M̂ is then at most r times the true arm's, r from the
+  // lightest arm the run may meet (the least payload), and never below it (the truth's links
+  // only add mass): the loop stays stable (r ≥ 1 > 1/9) and its fastest pole, 3 r ωn, is what
+  // the feedback's delay bounds. The integral takes the payload's gravity the bound gets wrong.
+  const control::ChainModel law_model = with_payload(nominal, o.payload);
+  const control::ChainModel lightest_arm = with_payload(nominal, lightest(o.payload));
+  setup.ctc_integral = true;
+  setup.model = &law_model;
   // The group's velocity estimate (GroupParams' default), and the phase the delay may take from
-  // the fastest derivative mode (about 17°).
+  // the fastest mode (about 17°).
   constexpr double kVelocityFilterHz = 150.0;
   constexpr double kDelayPhaseRad = 0.3;
   const auto size_law = [&](const ident::FourierExcitation& e, MachineSetup& s, bool report) {
-    const InertiaRange inertia = inertia_range(nominal, e, control::JointVector::Zero(n), o.payload);
-    s.pid_gains = triple_pole_gains(inertia.low, o.tracking_natural_frequency_rad_s);
-    // The following-error limit each joint needs under that rule: the peak error of a step of
-    // the whole unmodelled torque bound, never below the group's own limit.
-    const control::JointVector d = unmodelled_torque_bound(nominal, e, control::JointVector::Zero(n), o.payload, kFrictionFraction);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      s.following_error_rad[static_cast<std::size_t>(j)] = step_error_peak_rad(d[j], inertia.low[j], o.tracking_natural_frequency_rad_s);
-    }
-    if (!report) return;
-    // What the per-joint rule does not see: the coupled arm's fastest derivative mode on the
-    // lightest arm (no payload), against the feedback's delay.
-    const double speed = derivative_speed_ratio(nominal, e, control::JointVector::Zero(n), inertia.low);
+    const control::JointVector rest = control::JointVector::Zero(n);
+    const double ratio = inertia_ratio_bound(law_model, lightest_arm, e, rest);
     const double period_s = static_cast<double>(s.period_ns) * 1e-9;
     const double delay_s = (bus_delay_cycles(o.noise) + 0.5) * period_s + 1.0 / (2.0 * M_PI * kVelocityFilterHz);
-    const double wn_max = delay_limited_natural_frequency(speed, delay_s, kDelayPhaseRad);
-    std::printf("derivative loop: fastest coupled mode %.3g x 3 wn on the arm without payload; feedback delay %.3g ms allows wn "
-                "<= %.3g rad/s at %.2g rad of phase%s\n",
-                speed, 1e3 * delay_s, wn_max, kDelayPhaseRad,
-                o.tracking_natural_frequency_rad_s > wn_max ? " (exceeded: the run may oscillate)" : "");
-    std::printf("excitation runs' law: PID, triple pole at -%.3g rad/s on each joint's smallest inertia J along the run (nominal "
-                "model with a %.3g kg payload of radius %.3g m), nominal gravity and inertia-diagonal feedforward\n",
-                o.tracking_natural_frequency_rad_s, o.payload.mass_kg, o.payload.radius_m);
-    std::printf("%-22s %10s %10s %12s %12s %12s %14s %10s %12s\n", "joint", "J kg m2", "max/J", "Kp N m/rad", "Kd N m s/rad",
-                "Ki N m/rad/s", "mrad per N m", "d N m", "FE lim mrad");
+    const double wn_max = delay_limited_natural_frequency(ratio, delay_s, kDelayPhaseRad);
+    const double wn = std::min(o.tracking_natural_frequency_rad_s, wn_max);
+    s.gains = control::CtcAxisGains{wn, 1.0};
+    // The following-error limit each joint needs: the peak error of a step of the whole
+    // unmodelled torque bound (the payload's gravity between bound and least, friction) on the
+    // lightest arm's smallest inertia, never below the group's own limit.
+    const InertiaRange inertia = inertia_range(nominal, e, rest, lightest(o.payload));
+    PayloadBound span = o.payload;
+    span.mass_kg = o.payload.mass_kg - o.payload.min_mass_kg;
+    const control::JointVector d = unmodelled_torque_bound(nominal, e, rest, span, kFrictionFraction);
     for (Eigen::Index j = 0; j < n; ++j) {
-      const control::PidAxisGains& g = s.pid_gains[static_cast<std::size_t>(j)];
-      std::printf("%-22s %10.4g %10.3g %12.4g %12.4g %12.4g %14.4g %10.4g %12.4g\n", names[static_cast<std::size_t>(j)].c_str(),
-                  inertia.low[j], inertia.high[j] / inertia.low[j], g.kp, g.kd, g.ki,
-                  1e3 * step_error_peak_rad(1.0, inertia.low[j], o.tracking_natural_frequency_rad_s), d[j],
+      s.following_error_rad[static_cast<std::size_t>(j)] = step_error_peak_rad(d[j], inertia.low[j], wn);
+    }
+    if (!report) return;
+    std::printf("excitation runs' law: computed torque with integral on the nominal model with a %.3g kg payload (radius %.3g m, "
+                "%.3g m out), poles at -%.3g rad/s (triple); its inertia up to %.3g times the lightest arm's (a %.3g kg payload); "
+                "the feedback's %.3g ms delay allows wn <= %.3g rad/s at %.2g rad of phase\n",
+                o.payload.mass_kg, o.payload.radius_m, o.payload.offset_m, wn, ratio, o.payload.min_mass_kg, 1e3 * delay_s, wn_max,
+                kDelayPhaseRad);
+    std::printf("%-22s %10s %10s %10s %12s\n", "joint", "J kg m2", "max/J", "d N m", "FE lim mrad");
+    for (Eigen::Index j = 0; j < n; ++j) {
+      std::printf("%-22s %10.4g %10.3g %10.4g %12.4g\n", names[static_cast<std::size_t>(j)].c_str(), inertia.low[j],
+                  inertia.high[j] / inertia.low[j], d[j],
                   1e3 * std::max(s.following_error_limit_rad, s.following_error_rad[static_cast<std::size_t>(j)]));
     }
   };
@@ -268,7 +271,8 @@ int run_simulate(const SimulateOptions& o) {
   std::string faults[3];
   for (int m = 0; m < 3; ++m) {
     MachineSetup s = vsetup;
-    s.law = Law::kComputedTorque;
+    s.ctc_integral = false;
+    s.gains = MachineSetup{}.gains;  // the comparison's own poles, not the excitation's
     s.model = models[m];
     try {
       tracking[m] = rms_of(run_on_cycle(s, validation.excitation, 1).rms_error_rad);
@@ -278,7 +282,7 @@ int run_simulate(const SimulateOptions& o) {
     }
   }
   std::printf("\ncomputed torque (wn %.3g rad/s, zeta %.3g) on the validation trajectory, RMS tracking error over the joints:\n",
-              setup.gains.natural_frequency_rad_s, setup.gains.damping_ratio);
+              MachineSetup{}.gains.natural_frequency_rad_s, MachineSetup{}.gains.damping_ratio);
   for (int m = 0; m < 3; ++m) {
     if (faults[m].empty()) {
       std::printf("  %-10s model: %8.4f mrad  (ratio to the true model %.3f)\n", labels[m], 1e3 * tracking[m], tracking[m] / tracking[0]);

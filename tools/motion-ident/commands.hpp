@@ -33,8 +33,9 @@ struct SimulateOptions {
   double margin = 0.8;
   int iterations = 1500;
   std::uint64_t seed = 1;
-  /// The excitation runs' law: PID in torque units, a triple pole at −ωn on each joint's inertia
-  /// with the payload bound (tracking_gains.hpp). The computed-torque comparison keeps its own.
+  /// The excitation runs' law: computed torque with an integral on the nominal model carrying the
+  /// payload bound, a triple pole at −ωn, ωn this or what the feedback's delay allows
+  /// (tracking_gains.hpp). The computed-torque comparison keeps its own gains.
   double tracking_natural_frequency_rad_s = 30.0;
   PayloadBound payload;
   bool check = false;       ///< exit non-zero unless the figures meet the study's bounds

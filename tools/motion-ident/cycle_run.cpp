@@ -82,29 +82,16 @@ std::unique_ptr<daemon::AxisGroup> make_group(const MachineSetup& s) {
   }
   daemon::LawBundle law;
   law.model = std::make_unique<control::ChainDynamics>(model);
-  if (s.law == Law::kComputedTorque) {
-    control::CtcConfig cfg;
-    cfg.torque_limit_nm.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      cfg.axis[i] = s.gains;
-      cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
-    }
-    cfg.friction.enabled = true;
-    cfg.friction.friction = friction_of(model);
-    law.law = std::make_unique<control::ComputedTorqueController>(*law.model, cfg);
-  } else {
-    control::PidConfig cfg;
-    cfg.torque_limit_nm.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      cfg.axis[i] = s.pid_gains[static_cast<std::size_t>(i)];
-      cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
-    }
-    cfg.gravity_feedforward = true;
-    cfg.acceleration_feedforward = true;
-    cfg.friction.enabled = true;
-    cfg.friction.friction = friction_of(model);
-    law.law = std::make_unique<control::PidController>(n, cfg, law.model.get());
+  control::CtcConfig cfg;
+  cfg.torque_limit_nm.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    cfg.axis[i] = s.gains;
+    cfg.torque_limit_nm[i] = s.plant->spec(i).effort_limit;
   }
+  cfg.integral = s.ctc_integral;
+  cfg.friction.enabled = true;
+  cfg.friction.friction = friction_of(model);
+  law.law = std::make_unique<control::ComputedTorqueController>(*law.model, cfg);
   return std::make_unique<daemon::AxisGroup>(gp, std::move(law));
 }
 

@@ -7,7 +7,6 @@
 
 #include "control/identification/fourier_excitation.hpp"
 #include "control/laws/computed_torque.hpp"
-#include "control/laws/pid.hpp"
 #include "control/models/chain_model.hpp"
 #include "tools/motion-ident/record_csv.hpp"
 #include "tools/motion-ident/sensed_bus.hpp"
@@ -24,12 +23,6 @@ enum class Noise : std::uint8_t { kNone, kRealistic };
 /// inputs latched at the previous cycle's SYNC), none on the exact machine.
 constexpr int bus_delay_cycles(Noise noise) noexcept { return noise == Noise::kRealistic ? 1 : 0; }
 
-/// The group's law in a run: computed torque on `model` (Kp = ωn², Kd = 2ζωn, in acceleration
-/// units, so as good as the model's inertia), or independent-joint PID in torque units with
-/// `model`'s gravity and inertia-diagonal feedforward (tracking_gains.hpp), which does not lean on
-/// the model's inertia and so tolerates a model that is wrong, as a nominal one is.
-enum class Law : std::uint8_t { kComputedTorque, kPid };
-
 struct MachineSetup {
   const control::ChainModel* plant = nullptr;  ///< the truth: the simulated arm, its <dynamics> as friction
   const control::ChainModel* model = nullptr;  ///< the controller's model (its friction fed forward)
@@ -40,11 +33,9 @@ struct MachineSetup {
   std::uint64_t noise_seed = 1;  ///< this run's noise sequence
   rt::Nanos period_ns = rt::kNanosPerMilli;
   int substeps = 5;
-  Law law = Law::kComputedTorque;
   /// Computed torque's poles (Kp = ωn², Kd = 2ζωn), as the shipped UR5 example (ur5_ctc.yaml).
   control::CtcAxisGains gains{40.0, 1.0};
-  /// Law::kPid's gains per joint (N m/rad, N m/(rad s), N m s/rad): triple_pole_gains.
-  std::array<control::PidAxisGains, control::kMaxJoints> pid_gains{};
+  bool ctc_integral = false;  ///< computed torque with the integral (CtcConfig::integral)
   control::JointVector acceleration_limit_rad_s2;  ///< the group's own (also its stop ramp)
   double following_error_limit_rad = 0.1;
   /// Per axis where larger (0: the limit above): a derived study limit (tracking_gains.hpp).

@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
 
   motion::ident_tool::SimulateOptions sim;
   auto* simulate = app.add_subcommand("simulate",
-                                      "design an excitation, run it on a simulated TRUE arm through motiond's cycle under a PID sized "
-                                      "for a payload bound with NOMINAL's feedforward, fit, write ID.urdf, validate on a second run and "
+                                      "design an excitation, run it on a simulated TRUE arm through motiond's cycle under computed "
+                                      "torque with an integral on NOMINAL carrying the payload bound, fit, write ID.urdf, validate on a second run and "
                                       "compare computed torque with the true, identified and nominal models");
   add_common(*simulate, sim.common);
   simulate->add_option("--plant", sim.plant, "the true arm (URDF, friction in <dynamics>)")->required()->check(CLI::ExistingFile);
@@ -49,10 +49,10 @@ int main(int argc, char** argv) {
   simulate->add_option("--iterations", sim.iterations, "evaluations of the excitation optimiser")->capture_default_str()->check(CLI::PositiveNumber);
   simulate->add_option("--seed", sim.seed, "seed of the optimiser and of the noise")->capture_default_str();
   simulate->add_option("--tracking-wn", sim.tracking_natural_frequency_rad_s,
-                       "excitation runs: the PID's triple pole (rad/s) on each joint's inertia bound")
+                       "excitation runs: the triple pole (rad/s) asked for; the feedback's delay may allow less")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  simulate->add_option("--payload-bound", sim.payload.mass_kg, "excitation runs: the payload the gains allow for (kg)")
+  simulate->add_option("--payload-bound", sim.payload.mass_kg, "excitation runs: the most payload the arm carries (kg), in the law's model")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   simulate->add_option("--payload-radius", sim.payload.radius_m, "excitation runs: that payload as a solid sphere of this radius (m)")
@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   simulate->add_option("--payload-offset", sim.payload.offset_m,
                        "excitation runs: that payload's centre from the last link's frame along the last joint's axis (m)")
       ->capture_default_str();
+  simulate->add_option("--payload-min", sim.payload.min_mass_kg,
+                       "excitation runs: the least payload the arm carries (kg; the same body); bounds the derivative loop's speed")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   simulate->add_flag("--check", sim.check, "exit 1 unless the figures meet the study's bounds");
 
   motion::ident_tool::FitCommandOptions fit;

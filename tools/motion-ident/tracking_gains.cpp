@@ -37,6 +37,15 @@ control::ChainModel with_payload(const control::ChainModel& model, const Payload
   return control::ChainModel(model.name() + "+payload", specs, model.gravity());
 }
 
+PayloadBound lightest(const PayloadBound& bound) {
+  if (!(bound.min_mass_kg >= 0.0) || bound.min_mass_kg > bound.mass_kg) {
+    throw std::invalid_argument("payload: the least mass must lie between 0 and the bound");
+  }
+  PayloadBound p = bound;
+  p.mass_kg = bound.min_mass_kg;
+  return p;
+}
+
 InertiaRange inertia_range(const control::ChainModel& model, const ident::FourierExcitation& e, const control::JointVector& rest,
                            const PayloadBound& payload) {
   if (!(payload.mass_kg >= 0.0) || !(payload.radius_m >= 0.0)) throw std::invalid_argument("payload bound: mass and radius ≥ 0");
@@ -86,33 +95,19 @@ control::JointVector unmodelled_torque_bound(const control::ChainModel& model, c
   return bound;
 }
 
-std::array<control::PidAxisGains, control::kMaxJoints> triple_pole_gains(const control::JointVector& j_kgm2, double wn) {
-  if (!(wn > 0.0)) throw std::invalid_argument("tracking gains: ωn > 0");
-  std::array<control::PidAxisGains, control::kMaxJoints> gains{};
-  for (Eigen::Index i = 0; i < j_kgm2.size(); ++i) {
-    const double j = j_kgm2[i];
-    if (!(j > 0.0)) throw std::invalid_argument("tracking gains: joint " + std::to_string(i + 1) + " drives no inertia");
-    control::PidAxisGains& g = gains[static_cast<std::size_t>(i)];
-    g.kp = 3.0 * j * wn * wn;
-    g.kd = 3.0 * j * wn;
-    g.ki = j * wn * wn * wn;
-  }
-  return gains;
-}
-
-double derivative_speed_ratio(const control::ChainModel& model, const ident::FourierExcitation& e,
-                              const control::JointVector& rest, const control::JointVector& j_kgm2) {
-  control::ChainDynamics dynamics(model);
-  const Eigen::Index n = model.dof();
-  const Eigen::MatrixXd d = j_kgm2.asDiagonal();
-  control::JointMatrix m;
+double inertia_ratio_bound(const control::ChainModel& law_model, const control::ChainModel& lightest,
+                           const ident::FourierExcitation& e, const control::JointVector& rest) {
+  control::ChainDynamics hat(law_model), low(lightest);
+  const Eigen::Index n = law_model.dof();
+  control::JointMatrix mh, ml;
   control::JointVector q, qd, qdd, start;
   e.sample(0.0, start, qd, qdd);
   double ratio = 0.0;
   const auto take = [&](const control::JointVector& at) {
-    dynamics.mass_matrix(at, m);
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(d, Eigen::MatrixXd(m.topLeftCorner(n, n)),
-                                                                        Eigen::EigenvaluesOnly);
+    hat.mass_matrix(at, mh);
+    low.mass_matrix(at, ml);
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(Eigen::MatrixXd(mh.topLeftCorner(n, n)),
+                                                                        Eigen::MatrixXd(ml.topLeftCorner(n, n)), Eigen::EigenvaluesOnly);
     ratio = std::max(ratio, eig.eigenvalues().maxCoeff());
   };
   constexpr int kSamples = 400;

@@ -1,9 +1,6 @@
 #pragma once
 
-#include <array>
-
 #include "control/identification/fourier_excitation.hpp"
-#include "control/laws/pid.hpp"
 #include "control/models/chain_model.hpp"
 
 namespace motion::ident_tool {
@@ -14,7 +11,13 @@ struct PayloadBound {
   double mass_kg = 5.0;    ///< the rated payload (a UR5's: 5 kg)
   double radius_m = 0.05;  ///< as a solid sphere of this radius
   double offset_m = 0.1;   ///< its centre this far from the last link's frame, along the last joint's axis (the tool's)
+  /// The least the arm carries (the same body, lighter): the lightest arm the run may meet, which
+  /// bounds how fast the derivative loop gets. 0 when the arm may run bare.
+  double min_mass_kg = 0.0;
 };
+
+/// `bound` at its least mass: the lightest payload the run may meet.
+PayloadBound lightest(const PayloadBound& bound);
 
 /// `model` with the payload merged into its last link (mass, centre of mass, inertia about it).
 control::ChainModel with_payload(const control::ChainModel& model, const PayloadBound& payload);
@@ -36,32 +39,21 @@ control::JointVector unmodelled_torque_bound(const control::ChainModel& model, c
                                              const control::JointVector& rest, const PayloadBound& payload,
                                              double friction_fraction);
 
-/// Independent-joint PID gains in torque units with a triple pole at −ωn on the inertia J of
-/// each joint: J s³ + Kd s² + Kp s + Ki = J (s + ωn)³, so Kp = 3 J ωn², Kd = 3 J ωn,
-/// Ki = J ωn³. The integral takes what the model leaves out and does not vary (gravity of an
-/// unmodelled payload, a drive's bias); a step d of unmodelled torque (friction changing sign)
-/// gives at most e = 2 e⁻² d / (J ωn²) ≈ 0.27 d / (J ωn²), the peak of d t² e^{−ωn t}/(2 J).
-/// The loop is stable for any true inertia M < 9 J (Routh: 9 J² ωn³ > M J ωn³), and its fastest
-/// pole, about 3 ωn J/M, is fastest where M is smallest: so J is the smallest inertia of the run
-/// (InertiaRange::low), the model's links with the payload bound, which the heavier truth only
-/// exceeds, and ωn is what the cycle's delays allow at that J.
-std::array<control::PidAxisGains, control::kMaxJoints> triple_pole_gains(const control::JointVector& inertia_kgm2,
-                                                                         double natural_frequency_rad_s);
+/// How much faster than designed a law that acts through `law_model`'s inertia (computed torque)
+/// can run on the lightest arm the run may meet: the largest λ of M̂(q) v = λ M(q) v over the
+/// run's states, M̂ of `law_model`, M of `lightest`. Both must be the same kinematic chain.
+double inertia_ratio_bound(const control::ChainModel& law_model, const control::ChainModel& lightest,
+                           const ident::FourierExcitation& excitation, const control::JointVector& rest);
 
-/// How much faster than its designed 3 ωn the gains' derivative loop can run along the run,
-/// counting the coupling the per-joint rule ignores: s = max over the run's states of the largest
-/// λ of diag(J) v = λ M(q) v, for the lightest arm the run may meet (`model` as it is, without a
-/// payload; the truth only adds mass). With Kd = 3 ωn diag(J), the fastest mode of M⁻¹Kd is 3 ωn s.
-double derivative_speed_ratio(const control::ChainModel& model, const ident::FourierExcitation& excitation,
-                              const control::JointVector& rest, const control::JointVector& inertia_kgm2);
-
-/// The largest ωn that keeps the fastest derivative mode's phase lost to the loop's delay within
-/// `phase_rad`: 3 ωn s τ ≤ φ, so ωn ≤ φ / (3 s τ). τ is the feedback's whole delay: the bus's
-/// cycles, half a cycle of the torque's hold, and the velocity filter's group delay.
+/// The largest ωn that keeps the fastest mode's phase lost to the loop's delay within
+/// `phase_rad`: computed torque with the integral and ζ = 1 has its fastest pole near 3 s ωn for
+/// an inertia ratio s (inertia_ratio_bound), so 3 ωn s τ ≤ φ, and ωn ≤ φ / (3 s τ). τ is the
+/// feedback's whole delay: the bus's cycles, half a cycle of the torque's hold, and the velocity
+/// filter's group delay.
 double delay_limited_natural_frequency(double speed_ratio, double delay_s, double phase_rad) noexcept;
 
-/// The peak following error the rule above predicts for a step of `torque_step_nm` on a joint
-/// of inertia J: 2 e⁻² d / (J ωn²).
+/// The peak following error of the triple pole at −ωn for a step of `torque_step_nm` on a joint
+/// of inertia J: 2 e⁻² d / (J ωn²), the peak of d t² e^{−ωn t} / (2 J).
 double step_error_peak_rad(double torque_step_nm, double inertia_kgm2, double natural_frequency_rad_s) noexcept;
 
 }  // namespace motion::ident_tool

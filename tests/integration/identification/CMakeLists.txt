@@ -9,15 +9,19 @@ target_compile_definitions(motion_ident_test PRIVATE MOTION_ROBOTS_DIR="${PROJEC
 # ur5.urdf as the model): motion-ident computes the figures and exits 1 when one misses its bound.
 set(ident_study_args simulate --robot ${PROJECT_SOURCE_DIR}/config/robots/ur5.urdf
   --plant ${PROJECT_SOURCE_DIR}/config/robots/ur5_loaded.urdf
-  --bounds -1.5,1.5,-2.6,-0.6,-1.2,1.2,-2.0,0.5,-1.5,1.5,-1.5,1.5 --check)
+  --bounds -1.5,1.5,-2.6,-0.6,-1.2,1.2,-2.0,0.5,-1.5,1.5,-1.5,1.5 --check
+  # What the operator knows of the tool mounted: 1 to 2 kg, a body of about 6.5 cm radius whose
+  # centre is 14 cm out along the last axis (the truth carries 1.5 kg there).
+  --payload-bound 2 --payload-min 1 --payload-radius 0.065 --payload-offset 0.14)
 add_test(NAME motion_ident_study_noise_free
   COMMAND motion-ident ${ident_study_args} --noise none --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf)
 add_test(NAME motion_ident_study_realistic
   COMMAND motion-ident ${ident_study_args} --noise realistic --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
 # Each run takes a few seconds; the timeout leaves room for the whole study. The realistic run is
-# disabled, and shown so by ctest, until it passes: its excitation run's PID, sized without the
-# bus's one-cycle delay, stops on a wrist's velocity limit, and without the delay the torque noise
-# and bias leave the light wrist's rigid-body torque 20 % off (docs/identification.md).
+# disabled, and shown so by ctest, until it passes: it completes, and five joints are within the
+# bound, but the light wrist's rigid-body torque (some 30 times smaller than its friction, 7 times
+# smaller than the torque noise) stays 5-14 % off, and the 17-bit encoders bias the shoulder's
+# friction (docs/identification.md).
 set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300)
 set_tests_properties(motion_ident_study_realistic PROPERTIES DISABLED TRUE)
 set_tests_properties(motion_ident_study_noise_free PROPERTIES FIXTURES_SETUP ur5_identified)

@@ -1,8 +1,9 @@
-// The excitation runs' gain rule: the triple pole, and the coupled derivative mode the per-joint
-// rule does not see, against closed forms on chains whose mass matrix is known.
+// The excitation runs' gain rule: the law model's inertia against the lightest arm's, the delay
+// rule and the step error, against closed forms on chains whose mass matrix is known.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "control/models/chain_model.hpp"
@@ -35,45 +36,47 @@ ident::FourierExcitation still(Eigen::Index n) {
   return e;
 }
 
-TEST(TrackingGains, TheTriplePoleIsThePolynomialsOnlyRoot) {
-  control::JointVector j(2);
-  j << 0.4, 2.5;
-  const double wn = 30.0;
-  const auto g = triple_pole_gains(j, wn);
-  for (Eigen::Index i = 0; i < 2; ++i) {
-    const auto& k = g[static_cast<std::size_t>(i)];
-    // J s³ + Kd s² + Kp s + Ki = J (s + ωn)³: its value and first two derivatives vanish at −ωn.
-    const double s = -wn, jj = j[i];
-    EXPECT_NEAR(jj * s * s * s + k.kd * s * s + k.kp * s + k.ki, 0.0, 1e-9 * k.ki);
-    EXPECT_NEAR(3 * jj * s * s + 2 * k.kd * s + k.kp, 0.0, 1e-9 * k.kp);
-    EXPECT_NEAR(6 * jj * s + 2 * k.kd, 0.0, 1e-9 * k.kd);
-  }
+TEST(TrackingGains, AModelAgainstItselfHasTheRatioOne) {
+  const control::ChainModel two = vertical_chain({0.3, 0.1});
+  EXPECT_NEAR(inertia_ratio_bound(two, two, still(2), control::JointVector::Zero(2)), 1.0, 1e-12);
 }
 
-TEST(TrackingGains, OneJointsDerivativeModeIsItsInertiaRatio) {
-  const control::ChainModel one = vertical_chain({0.2});
-  control::JointVector j(1);
-  j << 0.5;
-  EXPECT_NEAR(derivative_speed_ratio(one, still(1), control::JointVector::Zero(1), j), 0.5 / 0.2, 1e-12);
+TEST(TrackingGains, OneJointsRatioIsItsInertiaRatio) {
+  EXPECT_NEAR(inertia_ratio_bound(vertical_chain({0.5}), vertical_chain({0.2}), still(1), control::JointVector::Zero(1)), 0.5 / 0.2,
+              1e-12);
 }
 
-TEST(TrackingGains, CoupledJointsRunFasterThanTheirDiagonalsSay) {
-  // M = [[a + b, b], [b, b]]: the per-joint rule sizes each joint on its diagonal, J = diag(M);
-  // the largest λ of diag(M) v = λ M v is the larger root of det(D − λ M) = 0, a quadratic.
-  const double a = 0.3, b = 0.1;
-  const control::ChainModel two = vertical_chain({a, b});
-  control::JointVector j(2);
-  j << a + b, b;
+TEST(TrackingGains, CoupledJointsRatioIsTheLargerRootOfTheGeneralisedProblem) {
+  // M = [[a + b, b], [b, b]] on the vertical chain; the law's model has a' and b'. The largest
+  // λ of M̂ v = λ M v is the larger root of det(M̂ − λ M) = 0, a quadratic.
+  const double a = 0.3, b = 0.1, ah = 0.35, bh = 0.25;
   const double det_m = (a + b) * b - b * b;
-  // det(D − λM) = det(M) λ² − (d1 m22 + d2 m11) λ + d1 d2, with d = diag(M).
-  const double p = (j[0] * b + j[1] * (a + b)) / det_m, q = j[0] * j[1] / det_m;
+  const double det_h = (ah + bh) * bh - bh * bh;
+  // det(M̂ − λM) = det(M) λ² − (m̂11 m22 + m̂22 m11 − 2 m̂12 m12) λ + det(M̂).
+  const double p = ((ah + bh) * b + bh * (a + b) - 2.0 * bh * b) / det_m, q = det_h / det_m;
   const double largest = 0.5 * (p + std::sqrt(p * p - 4.0 * q));
-  const double s = derivative_speed_ratio(two, still(2), control::JointVector::Zero(2), j);
+  const double s = inertia_ratio_bound(vertical_chain({ah, bh}), vertical_chain({a, b}), still(2), control::JointVector::Zero(2));
   EXPECT_NEAR(s, largest, 1e-9 * largest);
-  EXPECT_GT(s, 1.0) << "coupling makes a mode faster than either joint alone";
+  EXPECT_GT(s, bh / b - 1e-12) << "at least the ratio along the lighter joint's own direction";
   // And the delay rule gives back its phase: 3 ωn s τ = φ.
   const double wn = delay_limited_natural_frequency(s, 2e-3, 0.3);
   EXPECT_NEAR(3.0 * wn * s * 2e-3, 0.3, 1e-12);
+}
+
+TEST(TrackingGains, TheLightestPayloadIsTheLeastMassAndMustNotExceedTheBound) {
+  PayloadBound p;
+  p.mass_kg = 2.0;
+  p.min_mass_kg = 0.5;
+  EXPECT_EQ(lightest(p).mass_kg, 0.5);
+  EXPECT_EQ(lightest(p).radius_m, p.radius_m);
+  p.min_mass_kg = 3.0;
+  EXPECT_THROW(lightest(p), std::invalid_argument);
+}
+
+TEST(TrackingGains, TheStepErrorPeakIsTheTriplePolesImpulseResponsePeak) {
+  // e(t) = (d/J) t² e^{−ωn t} / 2 peaks at t = 2/ωn.
+  const double d = 3.0, j = 0.4, wn = 12.0, t = 2.0 / wn;
+  EXPECT_NEAR(step_error_peak_rad(d, j, wn), d / j * t * t * std::exp(-wn * t) / 2.0, 1e-15);
 }
 
 }  // namespace

@@ -71,6 +71,60 @@ TEST(ComputedTorque, ExactModelGivesTheDesignedErrorDynamics) {
   EXPECT_LT(worst, 2e-3 * e0.cwiseAbs().maxCoeff());  // zero-order hold of a 10 kHz law
 }
 
+TEST(ComputedTorque, WithTheIntegralThePolesAreTheDampedPairTimesOneAtMinusWn) {
+  TwoLinkArm arm;
+  const double wn = 15.0, zeta = 0.8;
+  CtcConfig c = ctc_config(wn, zeta);
+  c.integral = true;
+  ComputedTorqueController ctc(arm, c);
+  // s³ + Kd s² + Kp s + Ki = (s² + 2ζωn s + ωn²)(s + ωn), coefficient by coefficient.
+  EXPECT_NEAR(ctc.kd()[0], 2.0 * zeta * wn + wn, 1e-12);
+  EXPECT_NEAR(ctc.kp()[0], wn * wn + 2.0 * zeta * wn * wn, 1e-9);
+  EXPECT_NEAR(ctc.ki()[1], wn * wn * wn, 1e-9);
+  EXPECT_EQ(ComputedTorqueController(arm, ctc_config(wn, zeta)).ki().cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(ComputedTorque, TheIntegralTakesAnUnmodelledPayloadsGravityThatLeavesAnOffsetWithout) {
+  // The plant's forearm carries 1.5 kg the law's model lacks. Without the integral the arm
+  // settles where M̂ Kp e = g(q) − ĝ(q); with it, the error goes to zero.
+  TwoLinkParams nominal;
+  TwoLinkParams heavy = nominal;
+  heavy.m2 += 1.5;
+  TwoLinkArm plant_arm(heavy), law_model(nominal), truth(heavy);
+  const double wn = 10.0;
+  JointReference ref;
+  ref.resize(2);
+  ref.position << 0.3, 0.5;
+  const auto settle = [&](bool integral) {
+    CtcConfig c = ctc_config(wn, 1.0);
+    c.integral = integral;
+    ComputedTorqueController ctc(law_model, c);
+    RigidPlant plant(plant_arm, JointFriction{});
+    plant.reset(ref.position, JointVector::Zero(2));
+    JointState state;
+    JointVector tau;
+    for (int k = 0; k < 20000; ++k) {  // 20 s at 1 kHz: many times 1/ωn
+      state.position = plant.position();
+      state.velocity = plant.velocity();
+      EXPECT_EQ(ctc.update(ref, state, 1e-3, tau), LawStatus::kOk);
+      plant.step(1e-3, tau);
+    }
+    return JointVector(plant.position());
+  };
+  const JointVector q_p = settle(false);
+  JointMatrix m;
+  JointVector g_true, g_model;
+  law_model.mass_matrix(q_p, m);
+  truth.gravity(q_p, g_true);
+  law_model.gravity(q_p, g_model);
+  const JointVector expected = m.topLeftCorner(2, 2).ldlt().solve(g_true - g_model) / (wn * wn);
+  const JointVector offset = ref.position - q_p;
+  EXPECT_GT(offset.norm(), 1e-3);
+  EXPECT_LT((offset - expected).norm(), 1e-6 * expected.norm() + 1e-9);
+  const JointVector q_i = settle(true);
+  EXPECT_LT((ref.position - q_i).norm(), 1e-6 * offset.norm());
+}
+
 TEST(ComputedTorque, NonFiniteInputGivesZeroTorqueAndAStatus) {
   TwoLinkArm arm;
   ComputedTorqueController ctc(arm, ctc_config(10.0, 1.0));
