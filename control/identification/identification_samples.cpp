@@ -42,6 +42,10 @@ IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o
       static_cast<Eigen::Index>(r.enabled.size()) != rows) {
     throw std::invalid_argument("recording: columns of different lengths");
   }
+  const bool with_reference = r.reference_rad.size() > 0;
+  if (with_reference && (r.reference_rad.rows() != rows || r.reference_rad.cols() != n)) {
+    throw std::invalid_argument("recording: the reference has another shape than the positions");
+  }
   if (o.decimation < 1) throw std::invalid_argument("samples: decimation must be at least 1");
   const ZeroPhaseLowPass filter(cutoff_for(o, r.period_s), 1.0 / r.period_s);
   const Eigen::Index edge = filter.settling_samples();
@@ -60,7 +64,8 @@ IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o
     start = -1;
   };
   for (Eigen::Index k = 0; k < rows; ++k) {
-    const bool finite = r.position_rad.row(k).allFinite() && r.torque_nm.row(k).allFinite();
+    const bool finite = r.position_rad.row(k).allFinite() && r.torque_nm.row(k).allFinite() &&
+                        (!with_reference || r.reference_rad.row(k).allFinite());
     if (!finite) report.nan_cycles.push_back(r.cycle[static_cast<std::size_t>(k)]);
     if (finite && !r.enabled[static_cast<std::size_t>(k)]) ++report.disabled_rows;
     const bool usable = finite && r.enabled[static_cast<std::size_t>(k)];
@@ -72,31 +77,45 @@ IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o
   report.segments = segments.size();
 
   IdentificationSamples out;
-  std::vector<Eigen::MatrixXd> q_parts, qd_parts, qdd_parts, tau_parts;
+  std::vector<Eigen::MatrixXd> q_parts, qd_parts, qdd_parts, tau_parts, qr_parts, qdr_parts, qddr_parts;
   Eigen::Index total = 0;
   for (const Segment& s : segments) {
     Eigen::MatrixXd q = r.position_rad.middleRows(s.begin, s.end - s.begin);
     Eigen::MatrixXd tau = aligned_torque(r, s);
     filter.apply(q);
     filter.apply(tau);
-    Eigen::MatrixXd qd, qdd;
+    Eigen::MatrixXd qd, qdd, qr, qdr, qddr;
     central_derivatives(q, r.period_s, qd, qdd);
+    if (with_reference) {
+      qr = r.reference_rad.middleRows(s.begin, s.end - s.begin);
+      filter.apply(qr);
+      central_derivatives(qr, r.period_s, qdr, qddr);
+    }
     std::vector<Eigen::Index> keep;
     for (Eigen::Index k = edge; k < q.rows() - edge; k += o.decimation) keep.push_back(k);
     const auto m = static_cast<Eigen::Index>(keep.size());
-    Eigen::MatrixXd qk(m, n), qdk(m, n), qddk(m, n), tauk(m, n);
+    const Eigen::Index mr = with_reference ? m : 0;
+    Eigen::MatrixXd qk(m, n), qdk(m, n), qddk(m, n), tauk(m, n), qrk(mr, n), qdrk(mr, n), qddrk(mr, n);
     for (Eigen::Index i = 0; i < m; ++i) {
       const Eigen::Index k = keep[static_cast<std::size_t>(i)];
       qk.row(i) = q.row(k);
       qdk.row(i) = qd.row(k);
       qddk.row(i) = qdd.row(k);
       tauk.row(i) = tau.row(k);
+      if (with_reference) {
+        qrk.row(i) = qr.row(k);
+        qdrk.row(i) = qdr.row(k);
+        qddrk.row(i) = qddr.row(k);
+      }
       out.cycle.push_back(r.cycle[static_cast<std::size_t>(s.begin + k)]);
     }
     q_parts.push_back(qk);
     qd_parts.push_back(qdk);
     qdd_parts.push_back(qddk);
     tau_parts.push_back(tauk);
+    qr_parts.push_back(qrk);
+    qdr_parts.push_back(qdrk);
+    qddr_parts.push_back(qddrk);
     total += m;
   }
   const auto stack = [&](const std::vector<Eigen::MatrixXd>& parts) {
@@ -112,6 +131,11 @@ IdentificationSamples prepare_samples(const Recording& r, const SampleOptions& o
   out.qd = stack(qd_parts);
   out.qdd = stack(qdd_parts);
   out.tau = stack(tau_parts);
+  if (with_reference) {
+    out.q_ref = stack(qr_parts);
+    out.qd_ref = stack(qdr_parts);
+    out.qdd_ref = stack(qddr_parts);
+  }
   return out;
 }
 

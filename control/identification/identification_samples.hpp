@@ -12,6 +12,9 @@ namespace motion::ident {
 /// States and torques ready for the regression: q, q̇, q̈ and τ at the same instants.
 struct IdentificationSamples {
   Eigen::MatrixXd q, qd, qdd, tau;  ///< rows × joints
+  /// The reference's states at the same instants, filtered alike; empty when the recording has
+  /// no reference.
+  Eigen::MatrixXd q_ref, qd_ref, qdd_ref;
   std::vector<std::uint64_t> cycle;  ///< the recording's cycle of each row
 
   Eigen::Index rows() const noexcept { return q.rows(); }

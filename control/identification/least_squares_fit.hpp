@@ -13,6 +13,12 @@ struct FitOptions {
   /// A joint's equation is left out where its speed is below this: around a reversal the
   /// filtered Coulomb term (a step) and the Coulomb term of the filtered speed differ.
   double min_speed_rad_s = 0.1;
+  /// Where the samples carry the reference's states: instrumental variables, the base regressor
+  /// on the reference as the instruments Z, π̂ = (Zᵀ W Y)⁻¹ Zᵀ W τ. In closed loop the torque
+  /// answers the measurement's noise (the encoder's quantum through the gains), so the measured
+  /// states' regressor and the torque share that noise and least squares is biased; the
+  /// reference does not see it.
+  bool instruments = true;
 };
 
 /// The base parameters estimated from samples by weighted least squares.
@@ -27,14 +33,17 @@ struct BaseEstimate {
 
 /// Two passes: ordinary least squares gives each joint's residual σ_j, then weighted least
 /// squares with rows scaled by 1/σ_j (joints with noisier torque count less), both by a QR
-/// decomposition, never the normal equations. Throws IdentificationError naming the condition
+/// decomposition, never the normal equations. With instruments (FitOptions::instruments) both
+/// passes are their instrumental-variable forms, and the covariance is the IV estimator's,
+/// σ̂² (ZᵀWY)⁻¹ (ZᵀWZ) (YᵀWZ)⁻¹. Throws IdentificationError naming the condition
 /// number when the samples are too few or too poorly excited to identify every base parameter.
 BaseEstimate fit_base_parameters(ChainRegressor& regressor, const BaseParameters& base,
                                  const IdentificationSamples& samples, const FitOptions& options = {});
 
-/// Y_b stacked over the samples (joint j of sample k in row k·n + j).
+/// Y_b stacked over the samples (joint j of sample k in row k·n + j); of the reference's states
+/// when `reference` (the instruments).
 Eigen::MatrixXd stacked_base_regressor(ChainRegressor& regressor, const BaseParameters& base,
-                                       const IdentificationSamples& samples);
+                                       const IdentificationSamples& samples, bool reference = false);
 
 /// The condition number of `y` with its columns scaled to unit norm (infinite if a column is zero
 /// or the matrix is rank deficient).

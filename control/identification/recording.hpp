@@ -24,6 +24,9 @@ struct Recording {
   double period_s = 1e-3;
   Eigen::MatrixXd position_rad;  ///< rows × joints
   Eigen::MatrixXd torque_nm;     ///< rows × joints
+  /// rows × joints, or empty: the reference position the group followed in each cycle. Free of
+  /// the measurement's noise, it gives the fit its instruments (FitOptions::instruments).
+  Eigen::MatrixXd reference_rad;
   std::vector<bool> enabled;     ///< every drive of the group in Operation Enabled
   TorqueTiming torque_timing = TorqueTiming::kMeasured;
 

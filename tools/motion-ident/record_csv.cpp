@@ -82,16 +82,19 @@ ident::Recording read_recording_csv(const std::string& path, const std::vector<s
     throw ident::IdentificationError(path + ": the recording has " + std::to_string(axes_in(columns).size()) + " axes, the robot " +
                                      std::to_string(n) + " joints");
   }
-  std::vector<std::size_t> q_col(n), tau_col(n), state_col(n);
+  std::vector<std::size_t> q_col(n), tau_col(n), state_col(n), ref_col(n);
   bool measured = true;
+  bool referenced = true;
+  for (std::size_t i = 0; i < n; ++i) referenced = referenced && columns.count(axes[i] + "_ref") > 0;
   for (std::size_t i = 0; i < n; ++i) measured = measured && columns.count(axes[i] + "_tau_meas") > 0;
   for (std::size_t i = 0; i < n; ++i) {
     q_col[i] = column(axes[i] + "_q");
     tau_col[i] = column(axes[i] + (measured ? "_tau_meas" : "_tau"));
     state_col[i] = column(axes[i] + "_state");
+    if (referenced) ref_col[i] = column(axes[i] + "_ref");
   }
 
-  std::vector<std::vector<double>> q, tau;
+  std::vector<std::vector<double>> q, tau, ref;
   std::vector<double> times;
   ident::Recording r;
   r.joints = axes;
@@ -115,25 +118,29 @@ ident::Recording read_recording_csv(const std::string& path, const std::vector<s
     };
     r.cycle.push_back(static_cast<std::uint64_t>(number(cycle_col)));
     times.push_back(number(time_col));
-    std::vector<double> qr(n), tr(n);
+    std::vector<double> qr(n), tr(n), rr(referenced ? n : 0);
     bool enabled = true;
     for (std::size_t i = 0; i < n; ++i) {
       qr[i] = number(q_col[i]);
       tr[i] = number(tau_col[i]);
+      if (referenced) rr[i] = number(ref_col[i]);
       enabled = enabled && static_cast<int>(number(state_col[i])) == static_cast<int>(drivers::cia402::DriveState::kOperationEnabled);
     }
     q.push_back(qr);
     tau.push_back(tr);
+    ref.push_back(rr);
     r.enabled.push_back(enabled);
   }
   const auto rows = static_cast<Eigen::Index>(q.size());
   if (rows < 2) throw ident::IdentificationError(path + ": fewer than two cycles recorded");
   r.position_rad.resize(rows, static_cast<Eigen::Index>(n));
   r.torque_nm.resize(rows, static_cast<Eigen::Index>(n));
+  if (referenced) r.reference_rad.resize(rows, static_cast<Eigen::Index>(n));
   for (Eigen::Index k = 0; k < rows; ++k) {
     for (std::size_t i = 0; i < n; ++i) {
       r.position_rad(k, static_cast<Eigen::Index>(i)) = q[static_cast<std::size_t>(k)][i];
       r.torque_nm(k, static_cast<Eigen::Index>(i)) = tau[static_cast<std::size_t>(k)][i];
+      if (referenced) r.reference_rad(k, static_cast<Eigen::Index>(i)) = ref[static_cast<std::size_t>(k)][i];
     }
   }
   // The period: the smallest time step over one cycle number (gaps span several).

@@ -18,10 +18,10 @@ add_test(NAME motion_ident_study_noise_free
 add_test(NAME motion_ident_study_realistic
   COMMAND motion-ident ${ident_study_args} --noise realistic --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
 # Each run takes a few seconds; the timeout leaves room for the whole study. The realistic run is
-# disabled, and shown so by ctest, until it passes: it completes, and five joints are within the
+# disabled, and shown so by ctest, until it passes: it completes and five joints are within the
 # bound, but the light wrist's rigid-body torque (some 30 times smaller than its friction, 7 times
-# smaller than the torque noise) stays 5-14 % off, and the 17-bit encoders bias the shoulder's
-# friction (docs/identification.md).
+# smaller than the torque noise) stays 15 % off, shrinking only as 1/sqrt of the excitation's
+# length (docs/identification.md).
 set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300)
 set_tests_properties(motion_ident_study_realistic PROPERTIES DISABLED TRUE)
 set_tests_properties(motion_ident_study_noise_free PROPERTIES FIXTURES_SETUP ur5_identified)

@@ -31,6 +31,7 @@ TEST(RecordCsv, ReadsWhatMotionctlRecordWrites) {
     for (std::size_t i = 0; i < 2; ++i) {
       cycles[k].axes[i].position_rad = 0.1 * static_cast<double>(k) + static_cast<double>(i);
       cycles[k].axes[i].torque_nm = -3.0 * static_cast<double>(k) + static_cast<double>(i);
+      cycles[k].axes[i].reference_rad = 0.1 * static_cast<double>(k) - static_cast<double>(i);
       cycles[k].axes[i].drive_state = k == 2 && i == 1 ? 3 : kEnabled;
     }
   }
@@ -47,6 +48,8 @@ TEST(RecordCsv, ReadsWhatMotionctlRecordWrites) {
     for (Eigen::Index i = 0; i < 2; ++i) {
       EXPECT_DOUBLE_EQ(r.position_rad(k, i), cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].position_rad);
       EXPECT_DOUBLE_EQ(r.torque_nm(k, i), cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].torque_nm);
+      // The reference, the fit's instruments.
+      EXPECT_DOUBLE_EQ(r.reference_rad(k, i), cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].reference_rad);
     }
   }
 }

@@ -135,6 +135,58 @@ TEST(FitBaseParameters, NoiseFreePendulumDataGiveItsParameters) {
   }
 }
 
+// Closed loop: the measured acceleration carries noise n_a, and the loop answers what it
+// measures, so the torque carries c n_a, correlated with the regressor's acceleration column.
+// Least squares takes that for inertia; instruments from the reference (which the noise never
+// reaches) do not.
+TEST(FitBaseParameters, InstrumentsFromTheReferenceRemoveTheClosedLoopBiasLeastSquaresHas) {
+  const Pendulum p;
+  SampleReport report;
+  SampleOptions every;
+  every.decimation = 1;  // many samples: the spread shrinks, the bias does not
+  const IdentificationSamples exact = prepare_samples(p.record(60.0), every, report);
+  ChainRegressor regressor(p.model, p.layout);
+  const BaseParameters base = find_base_parameters(regressor);
+  const Eigen::VectorXd truth = base.from_full(parameters_of(p.model, p.layout));
+  IdentificationSamples noisy = exact;
+  noisy.q_ref = exact.q;  // the arm on its reference, measured with noise
+  noisy.qd_ref = exact.qd;
+  noisy.qdd_ref = exact.qdd;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double reaction = -0.1, acceleration_noise = 0.5, torque_noise = 0.01;
+  for (Eigen::Index k = 0; k < noisy.rows(); ++k) {
+    const double na = acceleration_noise * unit(rng);
+    noisy.qdd(k, 0) += na;
+    noisy.tau(k, 0) += reaction * na + torque_noise * unit(rng);
+  }
+  FitOptions least_squares;
+  least_squares.instruments = false;
+  const BaseEstimate ls = fit_base_parameters(regressor, base, noisy, least_squares);
+  const BaseEstimate iv = fit_base_parameters(regressor, base, noisy);
+  Eigen::Index inertia = -1;
+  for (Eigen::Index k = 0; k < base.size(); ++k) {
+    if (base.name(p.layout, k) == "Iyy1") inertia = k;
+  }
+  ASSERT_GE(inertia, 0);
+  // Least squares lands near I + c σ²/(σ² + var q̈): far outside its own spread.
+  EXPECT_GT(std::abs(ls.base[inertia] - truth[inertia]), 10.0 * std::sqrt(ls.covariance(inertia, inertia)))
+      << "least squares " << ls.base[inertia] << " for " << truth[inertia];
+  for (Eigen::Index k = 0; k < base.size(); ++k) {
+    EXPECT_LT(std::abs(iv.base[k] - truth[k]), 4.0 * std::sqrt(iv.covariance(k, k))) << base.name(p.layout, k);
+  }
+  EXPECT_LT(std::abs(iv.base[inertia] - truth[inertia]), 0.2 * std::abs(ls.base[inertia] - truth[inertia]));
+
+  // Without noise the instruments are the regressor itself and both give the same estimate.
+  IdentificationSamples clean = exact;
+  clean.q_ref = exact.q;
+  clean.qd_ref = exact.qd;
+  clean.qdd_ref = exact.qdd;
+  const BaseEstimate both = fit_base_parameters(regressor, base, clean);
+  const BaseEstimate plain = fit_base_parameters(regressor, base, exact);
+  EXPECT_LT((both.base - plain.base).norm(), 1e-9 * plain.base.norm());
+}
+
 TEST(FitBaseParameters, RefusesTooShortARecordWithItsConditionNumber) {
   const Pendulum p;
   SampleReport report;
