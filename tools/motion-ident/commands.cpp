@@ -1,5 +1,6 @@
 #include "tools/motion-ident/commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,13 @@ constexpr double kFrictionBound = 0.05;             // each Coulomb and viscous 
 constexpr double kTrackingRatioBound = 1.2;
 // The friction the excitation runs' law allows for, unmodelled, as a fraction of the rated torque.
 constexpr double kFrictionFraction = 0.05;
+// --periods-auto runs at most this many (40 minutes at the default 10 s).
+constexpr int kMostPeriods = 300;
+
+/// The periods that bring a spread of `spread` after `periods` to half of `bound`.
+int periods_for(int periods, double spread, double bound) {
+  return static_cast<int>(std::ceil(periods * std::pow(2.0 * spread / bound, 2)));
+}
 
 ident::JointTerms joint_terms(const CommonOptions& c) {
   ident::JointTerms t;
@@ -210,16 +218,33 @@ int run_simulate(const SimulateOptions& o) {
     }
   };
   size_law(design.excitation, setup, true);
-  const CycleRun run = run_on_cycle(setup, design.excitation, o.periods);
   const std::string csv = o.record_out.empty() ? sibling(o.common.out, "_excitation.csv") : o.record_out;
-  const ident::Recording recording = recorded(run, names, csv);
-  std::printf("recorded %zu cycles (%.1f s simulated) to %s; tracked with RMS error %.3g mrad over the series, "
-              "largest following error %.3g mrad (limit %.3g mrad)\n",
-              run.cycles.size(), run.seconds, csv.c_str(), 1e3 * rms_of(run.rms_error_rad), 1e3 * run.max_error_rad,
-              1e3 * setup.following_error_limit_rad);
-
-  const ident::Identification id = ident::identify(nominal, recording, identify_options(o.common));
-  print_samples(id);
+  const double rigid_bound = o.noise == Noise::kNone ? kRigidBodyBoundNoiseFree : kRigidBodyBoundRealistic;
+  const auto excite_and_fit = [&](int periods, CycleRun& run) {
+    run = run_on_cycle(setup, design.excitation, periods);
+    const ident::Recording recording = recorded(run, names, csv);
+    std::printf("recorded %zu cycles (%.1f s simulated, %d periods) to %s; tracked with RMS error %.3g mrad over the series, "
+                "largest following error %.3g mrad (limit %.3g mrad)\n",
+                run.cycles.size(), run.seconds, periods, csv.c_str(), 1e3 * rms_of(run.rms_error_rad), 1e3 * run.max_error_rad,
+                1e3 * setup.following_error_limit_rad);
+    ident::Identification fitted = ident::identify(nominal, recording, identify_options(o.common));
+    print_samples(fitted);
+    return fitted;
+  };
+  CycleRun run;
+  ident::Identification id = excite_and_fit(o.periods, run);
+  if (o.periods_auto) {
+    // The run's own covariance says how long a noise-limited estimate must be: its spread falls
+    // as 1/√(periods), and the rule is two σ of every joint's rigid-body torque within the bound
+    // (levels from the fitted model itself: no truth is needed for this).
+    const std::vector<double> spread = predicted_rigid_error(id, nominal, id.samples, ident::rigid_body_torque(*id.model, id.samples));
+    const double worst = *std::max_element(spread.begin(), spread.end());
+    const int needed = periods_for(o.periods, worst, rigid_bound);
+    std::printf("the noise leaves up to %.3g %% (1σ) of a joint's rigid-body torque after %d periods: %d periods for two σ within "
+                "%.3g %%%s\n",
+                100.0 * worst, o.periods, needed, 100.0 * rigid_bound, needed > o.periods ? "; running them" : "");
+    if (needed > o.periods) id = excite_and_fit(std::min(needed, kMostPeriods), run);
+  }
   write_model(o.common.out, id, csv);
   const control::ChainModel identified = control::load_urdf(o.common.out);
   control::JointVector true_offset(n);
@@ -249,17 +274,19 @@ int run_simulate(const SimulateOptions& o) {
   const Eigen::MatrixXd rb_true = ident::rigid_body_torque(plant, vs);
   const std::vector<double> rb_id = relative_rms(ident::rigid_body_torque(identified, vs), rb_true);
   const std::vector<double> rb_nom = relative_rms(ident::rigid_body_torque(nominal, vs), rb_true);
-  const double rigid_bound = o.noise == Noise::kNone ? kRigidBodyBoundNoiseFree : kRigidBodyBoundRealistic;
+  const std::vector<double> rb_noise = predicted_rigid_error(id, nominal, vs, rb_true);
   bool pass = true;
-  std::printf("rigid-body torque on the validation states, RMS error relative to the truth's (bound %.3g %%):\n", 100.0 * rigid_bound);
-  std::printf("%-22s %10s %10s   %10s %10s\n", "joint", "identified", "nominal", "coulomb", "viscous");
+  std::printf("rigid-body torque on the validation states, RMS error relative to the truth's (bound %.3g %%), and the 1σ the\n"
+              "estimate's covariance predicts from the noise alone:\n", 100.0 * rigid_bound);
+  std::printf("%-22s %10s %10s %10s   %10s %10s\n", "joint", "identified", "predicted", "nominal", "coulomb", "viscous");
   for (Eigen::Index j = 0; j < n; ++j) {
     const control::FrictionParams& ft = plant.spec(j).friction;
     const control::FrictionParams& fi = identified.spec(j).friction;
     const double ec = ft.coulomb_nm > 0.0 ? std::abs(fi.coulomb_nm - ft.coulomb_nm) / ft.coulomb_nm : 0.0;
     const double ev = ft.viscous_nm_s > 0.0 ? std::abs(fi.viscous_nm_s - ft.viscous_nm_s) / ft.viscous_nm_s : 0.0;
-    std::printf("%-22s %9.3f%% %9.3f%%   %9.3f%% %9.3f%%\n", names[static_cast<std::size_t>(j)].c_str(),
-                100.0 * rb_id[static_cast<std::size_t>(j)], 100.0 * rb_nom[static_cast<std::size_t>(j)], 100.0 * ec, 100.0 * ev);
+    std::printf("%-22s %9.3f%% %9.3f%% %9.3f%%   %9.3f%% %9.3f%%\n", names[static_cast<std::size_t>(j)].c_str(),
+                100.0 * rb_id[static_cast<std::size_t>(j)], 100.0 * rb_noise[static_cast<std::size_t>(j)],
+                100.0 * rb_nom[static_cast<std::size_t>(j)], 100.0 * ec, 100.0 * ev);
     pass = pass && rb_id[static_cast<std::size_t>(j)] <= rigid_bound && ec <= kFrictionBound && ev <= kFrictionBound;
   }
 

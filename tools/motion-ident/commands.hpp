@@ -30,6 +30,9 @@ struct SimulateOptions {
   double period_s = 10.0;
   int harmonics = 5;  ///< at most control::kMaxHarmonics: the cycle plays the series itself
   int periods = 3;
+  /// After the first run, run again as long as its covariance says two σ of every joint's
+  /// rigid-body torque need to lie within the study's bound (at most 300 periods).
+  bool periods_auto = false;
   double margin = 0.8;
   int iterations = 1500;
   std::uint64_t seed = 1;

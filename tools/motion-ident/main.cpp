@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
                        "excitation runs: the least payload the arm carries (kg; the same body); bounds the derivative loop's speed")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  simulate->add_flag("--periods-auto", sim.periods_auto,
+                     "after the first run, excite again as long as its covariance says two sigma of every joint's rigid-body "
+                     "torque need within the study's bound (at most 300 periods)");
   simulate->add_flag("--check", sim.check, "exit 1 unless the figures meet the study's bounds");
 
   motion::ident_tool::FitCommandOptions fit;

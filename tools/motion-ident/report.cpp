@@ -1,8 +1,11 @@
 #include "tools/motion-ident/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "control/identification/chain_regressor.hpp"
+#include "control/identification/least_squares_fit.hpp"
 #include "control/identification/physical_parameters.hpp"
 
 namespace motion::ident_tool {
@@ -71,6 +74,30 @@ std::string torque_fit_table(const std::vector<ident::JointFit>& fits, const con
     char r2[32];
     std::snprintf(r2, sizeof r2, "%12.6f\n", fits[j].r_squared);
     out += r2;
+  }
+  return out;
+}
+
+std::vector<double> predicted_rigid_error(const ident::Identification& id, const control::ChainModel& nominal,
+                                          const ident::IdentificationSamples& samples, const Eigen::MatrixXd& rigid_nm) {
+  ident::ChainRegressor regressor(nominal, id.layout);
+  const Eigen::MatrixXd y = ident::stacked_base_regressor(regressor, id.base, samples);
+  const Eigen::Index n = nominal.dof();
+  // Zero the columns of friction and armature: what is left maps the covariance to the
+  // rigid-body torque alone.
+  Eigen::MatrixXd y_rigid = y;
+  for (Eigen::Index c = 0; c < id.base.size(); ++c) {
+    const std::string name = id.base.name(id.layout, c);
+    if (name.front() == 'f' || name.rfind("ia", 0) == 0) y_rigid.col(c).setZero();
+  }
+  const Eigen::MatrixXd spread = (y_rigid * id.estimate.covariance).cwiseProduct(y_rigid);  // row k·n+j: y C yᵀ by terms
+  std::vector<double> out;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double var = 0.0;
+    for (Eigen::Index k = 0; k < samples.rows(); ++k) var += spread.row(k * n + j).sum();
+    var /= static_cast<double>(std::max<Eigen::Index>(samples.rows(), 1));
+    const double level = rigid_nm.col(j).norm() / std::sqrt(static_cast<double>(std::max<Eigen::Index>(rigid_nm.rows(), 1)));
+    out.push_back(std::sqrt(std::max(var, 0.0)) / level);
   }
   return out;
 }

@@ -1,7 +1,7 @@
 # motion-ident's tool side: the recording format (cross-checked with motionctl's own writer),
 # runs of the excitation through the daemon's cycle, and the study with its bounds.
 motion_test(motion_ident_test LABELS integration
-  SOURCES record_csv_test.cpp cycle_run_test.cpp tracking_gains_test.cpp ${PROJECT_SOURCE_DIR}/tools/motionctl/recording.cpp
+  SOURCES record_csv_test.cpp cycle_run_test.cpp tracking_gains_test.cpp predicted_error_test.cpp ${PROJECT_SOURCE_DIR}/tools/motionctl/recording.cpp
   LIBS motion_ident_tool)
 target_compile_definitions(motion_ident_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
@@ -16,14 +16,12 @@ set(ident_study_args simulate --robot ${PROJECT_SOURCE_DIR}/config/robots/ur5.ur
 add_test(NAME motion_ident_study_noise_free
   COMMAND motion-ident ${ident_study_args} --noise none --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf)
 add_test(NAME motion_ident_study_realistic
-  COMMAND motion-ident ${ident_study_args} --noise realistic --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
-# Each run takes a few seconds; the timeout leaves room for the whole study. The realistic run is
-# disabled, and shown so by ctest, until it passes: it completes and five joints are within the
-# bound, but the light wrist's rigid-body torque (some 30 times smaller than its friction, 7 times
-# smaller than the torque noise) stays 15 % off, shrinking only as 1/sqrt of the excitation's
-# length (docs/identification.md).
-set_tests_properties(motion_ident_study_noise_free motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 300)
-set_tests_properties(motion_ident_study_realistic PROPERTIES DISABLED TRUE)
+  COMMAND motion-ident ${ident_study_args} --noise realistic --periods-auto --out ${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_realistic.urdf)
+# The noise-free run takes a few seconds. The realistic one excites for as long as its first
+# three periods' covariance says the noisiest joint needs (two sigma within the 3 % bound: some
+# 300 periods, 50 simulated minutes), about three and a half minutes here.
+set_tests_properties(motion_ident_study_noise_free PROPERTIES LABELS study TIMEOUT 300)
+set_tests_properties(motion_ident_study_realistic PROPERTIES LABELS study TIMEOUT 900)
 set_tests_properties(motion_ident_study_noise_free PROPERTIES FIXTURES_SETUP ur5_identified)
 
 # The noise-free study's URDF as a group's model in the daemon's cycle.
