@@ -219,6 +219,15 @@ struct ImpedanceConfig {
   double gain_ramp_s = 0.2;
 };
 
+/// The compliant-sensor cell's force law (control/compliant/compliant_force_law.hpp). Its tool
+/// inertia, sensor compliance and filters come from the group's `feedforward` file.
+struct CompliantForceConfig {
+  bool enabled = false;                 ///< compliant_force given
+  double object_stiffness_n_m = 0.0;    ///< what the controller believes of the object it presses on, > 0
+  double impact_fraction = 0.2;         ///< the approach speed lets the impact peak at this × f_d
+  bool end_effector_feedforward = true; ///< false: the robot level only (the study's iteration 0)
+};
+
 struct GroupConfig {
   std::string name;
   std::vector<std::string> axes;
@@ -234,6 +243,10 @@ struct GroupConfig {
   RobustCtcConfig robust_ctc;
   AdaptiveCtcConfig adaptive_ctc;
   ImpedanceConfig impedance;
+  /// A learned feedforward file (`motion-sim compliant --save`), relative to the config; law
+  /// compliant_force needs it. Refused when learned for other axes or another period.
+  std::string feedforward;
+  CompliantForceConfig compliant_force;
 };
 
 /// How many gain sets (one per axis when complete) the group's config gives for `law`.
@@ -244,6 +257,7 @@ inline std::size_t gain_sets(const GroupConfig& group, LawKind law) {
     case LawKind::kRobustCtc: return group.robust_ctc.gains.size();
     case LawKind::kAdaptiveCtc: return group.adaptive_ctc.gains.size();
     case LawKind::kImpedance: return group.impedance.enabled ? group.axes.size() : 0;  // one section for all
+    case LawKind::kCompliantForce: return group.compliant_force.enabled ? group.axes.size() : 0;
   }
   return 0;
 }

@@ -31,6 +31,9 @@ enum class PlantKind : std::uint8_t {
   kFlexible2Link,  ///< the 2-link arm with elastic joints
   kChain,          ///< any serial chain from a URDF or YAML robot file
   kDelta3,         ///< the delta-3 parallel robot from a `kind: delta3` robot file
+  /// The compliant-sensor cell's 3-axis gantry: position-controlled drives (the cell's standard
+  /// servo), a 6-D compliant mount carrying the tool, the sensor's displacement in the image.
+  kCompliantGantry,
 };
 
 enum class LawKind : std::uint8_t {
@@ -39,6 +42,7 @@ enum class LawKind : std::uint8_t {
   kRobustCtc,    ///< robust computed torque (Slotine–Li reference)
   kAdaptiveCtc,  ///< adaptive computed torque (Slotine–Li)
   kImpedance,    ///< Cartesian impedance of the tool (task-space inverse dynamics)
+  kCompliantForce,  ///< force via pose through a compliant sensor, with the learned feedforward (a position law)
 };
 
 /// Where the impedance law's external wrench comes from.
@@ -76,15 +80,17 @@ struct Choice {
 inline constexpr std::array<Choice<ClockKind>, 2> kClockChoices{{{ClockKind::kReal, "real"}, {ClockKind::kSim, "sim"}}};
 inline constexpr std::array<Choice<BackendKind>, 3> kBackendChoices{
     {{BackendKind::kSim, "sim"}, {BackendKind::kCanOpen, "canopen"}, {BackendKind::kEthercat, "ethercat"}}};
-inline constexpr std::array<Choice<PlantKind>, 4> kPlantChoices{{{PlantKind::kRigid2Link, "rigid_2link"},
+inline constexpr std::array<Choice<PlantKind>, 5> kPlantChoices{{{PlantKind::kRigid2Link, "rigid_2link"},
                                                                  {PlantKind::kFlexible2Link, "flexible_2link"},
                                                                  {PlantKind::kChain, "chain"},
-                                                                 {PlantKind::kDelta3, "delta3"}}};
-inline constexpr std::array<Choice<LawKind>, 5> kLawChoices{{{LawKind::kPid, "pid"},
+                                                                 {PlantKind::kDelta3, "delta3"},
+                                                                 {PlantKind::kCompliantGantry, "compliant_gantry"}}};
+inline constexpr std::array<Choice<LawKind>, 6> kLawChoices{{{LawKind::kPid, "pid"},
                                                              {LawKind::kCtc, "ctc"},
                                                              {LawKind::kRobustCtc, "robust_ctc"},
                                                              {LawKind::kAdaptiveCtc, "adaptive_ctc"},
-                                                             {LawKind::kImpedance, "impedance"}}};
+                                                             {LawKind::kImpedance, "impedance"},
+                                                             {LawKind::kCompliantForce, "compliant_force"}}};
 inline constexpr std::array<Choice<WrenchSourceKind>, 2> kWrenchSourceChoices{
     {{WrenchSourceKind::kSensor, "sensor"}, {WrenchSourceKind::kNone, "none"}}};
 inline constexpr std::array<Choice<DriveMode>, 3> kDriveModeChoices{
@@ -140,7 +146,8 @@ constexpr std::size_t plant_joints(PlantKind plant) {
   switch (plant) {
     case PlantKind::kRigid2Link:
     case PlantKind::kFlexible2Link: return 2;
-    case PlantKind::kDelta3: return 3;
+    case PlantKind::kDelta3:
+    case PlantKind::kCompliantGantry: return 3;
     case PlantKind::kChain: return 0;
   }
   return 0;

@@ -17,6 +17,9 @@ namespace motion::config {
 //                             when the program is enabled (waypoints: unless it has a circle)
 //   groups[].impedance and each axis's inertia, damping, stiffness
 //                             when law is impedance: the target is the user's to state
+//   groups[].feedforward, groups[].compliant_force.object_stiffness_n_m
+//                             when law is compliant_force: what was learned, and what the
+//                             controller believes of the object, are the user's to give
 //   buses[].environment.planes[].point_m, stiffness_n_m
 //                             a surface has no default place or hardness
 //   program.circle.centre_m, radius_m, and duration_s (quintic) or speed_m_s and
@@ -300,6 +303,15 @@ void read_impedance(MapReader& m, ImpedanceConfig& c) {
   m.optional("gain_ramp_s", c.gain_ramp_s, positive());
 }
 
+// What the feedforward file holds, and whether it fits the robot and the period, is the
+// daemon's check (daemon/assembly/compliant_checks.cpp).
+void read_compliant_force(MapReader& m, CompliantForceConfig& c) {
+  c.enabled = true;
+  m.required("object_stiffness_n_m", c.object_stiffness_n_m, positive());
+  m.optional("impact_fraction", c.impact_fraction, positive());
+  m.optional("end_effector_feedforward", c.end_effector_feedforward);
+}
+
 void read_group(MapReader& m, GroupConfig& g) {
   m.required("name", g.name, non_empty());
   m.required("axes", g.axes, min_items<std::string>(1));
@@ -313,6 +325,9 @@ void read_group(MapReader& m, GroupConfig& g) {
   m.map("robust_ctc", need(LawKind::kRobustCtc), [&g](MapReader& c) { read_robust_ctc(c, g.robust_ctc); });
   m.map("adaptive_ctc", need(LawKind::kAdaptiveCtc), [&g](MapReader& c) { read_adaptive_ctc(c, g.adaptive_ctc); });
   m.map("impedance", need(LawKind::kImpedance), [&g](MapReader& c) { read_impedance(c, g.impedance); });
+  m.read("feedforward", need(LawKind::kCompliantForce), g.feedforward, non_empty());
+  m.map("compliant_force", need(LawKind::kCompliantForce),
+        [&g](MapReader& c) { read_compliant_force(c, g.compliant_force); });
 }
 
 Check<std::vector<double>> three_numbers() {

@@ -52,12 +52,21 @@ struct WrenchFeedback {
   bool fresh = false;      ///< true only when the bus has a sensor and sampled it this cycle
 };
 
+/// A compliant sensor's sample: the tool centre point's displacement from the virtual TCP
+/// (translation m, then the rotation vector rad; base axes), in the distance convention, tared.
+struct DisplacementFeedback {
+  std::array<double, 6> s{};
+  rt::Nanos sample_time_ns = 0;
+  bool fresh = false;  ///< true only when the bus has a compliant sensor and sampled it this cycle
+};
+
 /// The fixed image a bus exchanges with the cycle each period, as an EtherCAT master does.
 struct ProcessImage {
   std::size_t axis_count = 0;
   std::array<AxisFeedback, kMaxAxes> feedback{};
   std::array<AxisCommand, kMaxAxes> command{};
   WrenchFeedback wrench{};  ///< the bus's force/torque sensor, if it has one
+  DisplacementFeedback displacement{};  ///< the bus's compliant sensor, if it has one
 };
 
 }  // namespace motion::drivers

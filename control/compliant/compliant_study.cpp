@@ -311,7 +311,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   add("force_control", 0, "predicted_settling_error_pct", predicted_total_pct);
   add("force_control_eq2_as_printed", 0, "predicted_settling_error_pct", predicted_printed_pct);
 
-  res.feedforward.robot = "gantry_xyz";
+  res.feedforward.robot = kCompliantGantryRobot;
   res.feedforward.axes = {"x", "y", "z"};
   res.feedforward.period_ns = std::llround(period * 1e9);
   res.feedforward.sensor_compliance_m_n = fc.law.sensor_compliance_m_n;

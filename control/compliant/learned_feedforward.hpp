@@ -9,6 +9,9 @@
 
 namespace motion::control {
 
+/// The robot name the study learns for and a daemon's compliant-gantry bus expects.
+inline constexpr const char* kCompliantGantryRobot = "gantry_xyz";
+
 /// What the compliant-sensor study learns for one robot at one command period, and what a
 /// group applies: the robot level's preview filter (q_d → q_c, eq. 5), the end-effector level's
 /// regressed filter (x_t → x_d, eq. 10), the tool's identified inertia and the sensor

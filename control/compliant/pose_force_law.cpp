@@ -18,10 +18,19 @@ PoseForceLaw::PoseForceLaw(const PoseForceLawConfig& config) : config_(config) {
   require(std::isfinite(config.period_s) && config.period_s > 0.0, "period_s must be > 0");
   require(config.tool.rest.allFinite() && config.tool.acceleration_gain.allFinite(), "the tool inertia must be finite");
   require(config.tool.span >= 1 && config.tool.span <= kMaxAccelerationSpan, "the tool inertia's span must be 1 … 16");
-  require(config.tool.rest.allFinite() && config.tool.acceleration_gain.allFinite(), "the tool inertia must be finite");
 }
 
 void PoseForceLaw::reset(const Vec3& arm_m) noexcept { command_ = arm_m; }
+
+void PoseForceLaw::set_force_axis(int axis, bool on, double from_m) noexcept {
+  if (axis < 0 || axis >= 3) return;
+  config_.force_axes[static_cast<std::size_t>(axis)] = on;
+  if (on && std::isfinite(from_m)) command_[axis] = from_m;
+}
+
+void PoseForceLaw::set_max_speed(double speed_m_s) noexcept {
+  if (std::isfinite(speed_m_s) && speed_m_s > 0.0) config_.max_speed_m_s = speed_m_s;
+}
 
 bool PoseForceLaw::update(const Vec3& arm_m, const Vec6& displacement, const Vec3& arm_acceleration_m_s2,
                           const Vec3& reference_m, const Vec3& desired_force_n, PoseForceLawOutput& out) noexcept {

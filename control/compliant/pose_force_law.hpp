@@ -58,6 +58,11 @@ class PoseForceLaw {
 
   /// Starts from the arm at rest at `arm_m`. RT-safe.
   void reset(const Vec3& arm_m) noexcept;
+  /// Turns force control of translation `axis` on or off; switched on, its command starts at
+  /// `from_m` (the position the axis was commanded last), so the switch is bumpless. RT-safe.
+  void set_force_axis(int axis, bool on, double from_m) noexcept;
+  /// The approach speed (rate limit of x_d), > 0; others are ignored. RT-safe.
+  void set_max_speed(double speed_m_s) noexcept;
   /// One cycle: x_a, s_a (translation first), the arm's acceleration averaged as the tool
   /// inertia was identified (WindowedAcceleration with its span), the reference x_r and the
   /// desired force f_d. RT-safe, allocation-free; non-finite input holds the last

@@ -66,9 +66,11 @@ std::unique_ptr<MotionCycle> build_motion_cycle(const config::Config& c, const T
       }
       if (!bound) throw std::runtime_error("group '" + g.name + "': axis '" + g.axes[i] + "' is on no bus");
     }
-    // A bus's force/torque sensor belongs to the group that is the bus's robot.
+    // A bus's force/torque or compliant sensor belongs to the group that is the bus's robot.
     for (std::size_t bi = 0; bi < c.buses.size(); ++bi) {
-      if (c.buses[bi].axes == g.axes) cycle->group(gi).bind_wrench(&cycle->image(bi).wrench);
+      if (c.buses[bi].axes != g.axes) continue;
+      cycle->group(gi).bind_wrench(&cycle->image(bi).wrench);
+      cycle->group(gi).bind_displacement(&cycle->image(bi).displacement);
     }
   }
   return cycle;

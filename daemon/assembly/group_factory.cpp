@@ -96,6 +96,10 @@ GroupParams group_params(const config::Config& c, std::size_t index) {
       // A drive on a CANopen or EtherCAT bus runs its configured mode; a simulated drive takes the law's torque.
       if (b.backend == config::BackendKind::kCanOpen) gp.modes[i] = operating_mode(a.can.mode);
       if (b.backend == config::BackendKind::kEthercat) gp.modes[i] = operating_mode(a.ethercat.mode);
+      // The compliant gantry's drives are its position-controlled servos.
+      if (b.backend == config::BackendKind::kSim && b.plant == config::PlantKind::kCompliantGantry) {
+        gp.modes[i] = drivers::OperatingMode::kCyclicSyncPosition;
+      }
       // The group holds its axes to the same staleness rule as their bus (docs/faults.md row 5).
       gp.stale_limit_cycles = std::max(i == 0 ? 0u : gp.stale_limit_cycles, static_cast<std::uint32_t>(b.stale_after_cycles));
     }

@@ -117,6 +117,7 @@ std::vector<config::Finding> check_environments(const config::Config& c) {
     const config::BusConfig& b = c.buses[i];
     if (!b.environment.enabled) continue;
     const std::string section = "buses[" + std::to_string(i) + "].environment";
+    if (b.plant == config::PlantKind::kCompliantGantry && b.backend == config::BackendKind::kSim) continue;  // compliant_checks
     if (b.backend != config::BackendKind::kSim || !config::plant_has_robot(b.plant)) {
       found.push_back({section, "an environment belongs to a simulated bus with a robot (backend: sim, plant: chain "
                                 "or delta3): it acts on the robot's tool point"});

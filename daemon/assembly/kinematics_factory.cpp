@@ -69,7 +69,8 @@ std::unique_ptr<control::Kinematics> plant_tool_kinematics(const config::Config&
       }
     }
     case config::PlantKind::kRigid2Link:
-    case config::PlantKind::kFlexible2Link: break;
+    case config::PlantKind::kFlexible2Link:
+    case config::PlantKind::kCompliantGantry: break;  // its contact is the cell's own (compliant_cell_bus)
   }
   return nullptr;
 }

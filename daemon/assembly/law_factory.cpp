@@ -46,6 +46,7 @@ LawBundle make_law(const config::Config& c, const config::GroupConfig& g, config
       case config::LawKind::kRobustCtc: make_robust_ctc_law(g, in, b); break;
       case config::LawKind::kAdaptiveCtc: make_adaptive_ctc_law(g, in, b); break;
       case config::LawKind::kImpedance: make_impedance_law(c, g, in, b); break;
+      case config::LawKind::kCompliantForce: make_compliant_force_law(c, g, b); break;
     }
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error("group '" + g.name + "': law '" + std::string(config::word_of(law)) + "': " + e.what());

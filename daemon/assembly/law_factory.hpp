@@ -29,6 +29,10 @@ void make_pid_law(const config::GroupConfig& group, const LawInputs& in, LawBund
 void make_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
 void make_robust_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
 void make_adaptive_ctc_law(const config::GroupConfig& group, const LawInputs& in, LawBundle& bundle);
+/// The compliant-sensor cell's force law with the group's learned feedforward file
+/// (daemon/assembly/laws/compliant_force_law.cpp). Throws std::runtime_error when the group is
+/// not a compliant gantry's or the file is refused.
+void make_compliant_force_law(const config::Config& config, const config::GroupConfig& group, LawBundle& bundle);
 /// The Cartesian impedance in the group's task kinematics (kinematics_factory.hpp), which it
 /// keeps in `bundle.kinematics`; throws std::runtime_error when the group has none.
 void make_impedance_law(const config::Config& config, const config::GroupConfig& group, const LawInputs& in,

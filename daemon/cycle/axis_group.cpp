@@ -285,6 +285,7 @@ void AxisGroup::compute_torque(const rt::CycleTiming& timing, rt::EventSink& eve
   const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled ||
                            (state_ == GroupState::kStopping && !drive_side_stop_) ||
                            (state_ == GroupState::kShutdown && torque_scale_ > 0.0);
+  controlling_ = controlling;
   if (!controlling) {
     tau_.setZero();
     return;
@@ -328,12 +329,12 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSi
   const CycleFacts facts{bus_fault, timing.overrun_limit_reached, timing.consecutive_overruns, timing.overrun_limit};
   // The tool point of the measured joints (closed form for the delta-3, the chain's FK else).
   tcp_valid_ = kinematics_ != nullptr && kinematics_->forward(state_estimate_.position, tcp_) == control::KinematicsStatus::kOk;
-  safety_.check(situation(), facts, feedback_, reference_.reference(), state_estimate_.velocity, report_);
+  safety_.check(situation(), facts, feedback_, tracked_reference(), state_estimate_.velocity, report_);
   act_on(report_, events);
   sequence(timing, events);
   update_reference(timing, events);
   if (state_ == GroupState::kEnabled) {
-    const control::JointReference& ref = reference_.reference();
+    const control::JointReference& ref = tracked_reference();
     for (Eigen::Index i = 0; i < params_.dof; ++i) {
       const double e = ref.position[i] - state_estimate_.position[i];
       error_sq_sum_[static_cast<std::size_t>(i)] += e * e;
@@ -342,7 +343,7 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSi
     ++tracked_cycles_;
   }
   compute_torque(timing, events);
-  writer_.write({drive_goal(), &reference_.reference(), &tau_, &state_estimate_.position}, feedback_, command_);
+  writer_.write({drive_goal(), &position_target(), &tau_, &state_estimate_.position}, feedback_, command_);
 }
 
 void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const noexcept {
@@ -364,7 +365,7 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
     s.torque_nm[a] = command_[a]->target_torque_nm;
     s.reference_rad[a] = ref.position[i];
     s.reference_velocity_rad_s[a] = ref.velocity[i];
-    s.following_error_rad[a] = ref.position[i] - state_estimate_.position[i];
+    s.following_error_rad[a] = tracked_reference().position[i] - state_estimate_.position[i];
     s.statusword[a] = feedback_[a]->statusword;
     s.mode[a] = command_[a]->mode;
   }

@@ -57,6 +57,14 @@ class AxisGroup {
   /// The force/torque sensor in the group's bus image (sensor axes, about its origin, which is
   /// the tool point): the impedance law gets its reading every cycle. Set-up only.
   void bind_wrench(const drivers::WrenchFeedback* wrench) noexcept { wrench_ = wrench; }
+  /// The compliant sensor in the group's bus image: the compliant force law gets its
+  /// displacement every cycle. Set-up only.
+  void bind_displacement(const drivers::DisplacementFeedback* displacement) noexcept { displacement_ = displacement; }
+  /// The prepared law `index` when it is the compliant force law, else null (for tests and
+  /// telemetry; the cycle owns it).
+  const control::CompliantForceLaw* compliant_law(std::size_t index) const noexcept {
+    return index < laws_.size() ? laws_[index].compliant : nullptr;
+  }
 
   /// Applies a command from the command ring in the cycle of nominal time `t_k`. RT-safe.
   void apply(const GroupCommand& command, rt::Nanos t_k, rt::EventSink& events) noexcept;
@@ -91,6 +99,12 @@ class AxisGroup {
   void set_law(const GroupCommand& c, rt::EventSink& events) noexcept;
   void set_gains(const GroupCommand& c, rt::EventSink& events) noexcept;
   void impedance_command(const GroupCommand& c, rt::EventSink& events) noexcept;
+  void compliant_command(control::CompliantForceLaw& law, const GroupCommand& c, rt::EventSink& events) noexcept;
+  /// What the drives' position targets are this cycle: a position law's command while it
+  /// controls, else the reference.
+  const control::JointReference& position_target() const noexcept;
+  /// What the axes track: a preview law's delayed reference while it controls, else the reference.
+  const control::JointReference& tracked_reference() const noexcept;
   void feed_law() noexcept;
   void fill_tool_sample(CycleSample& s) const noexcept;
   void reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept;
@@ -128,6 +142,8 @@ class AxisGroup {
   bool tcp_valid_ = false;
   const drivers::WrenchFeedback* wrench_ = nullptr;
   control::TaskVector measured_wrench_;  ///< what the impedance law got last (base axes, about the tool point)
+  const drivers::DisplacementFeedback* displacement_ = nullptr;
+  bool controlling_ = false;  ///< the law ran this cycle
 
   control::JointVector tau_;
   control::JointVector torque_limit_;

@@ -45,7 +45,39 @@ void AxisGroup::set_gains(const GroupCommand& c, rt::EventSink& events) noexcept
   if (!pid->set_gains(cfg)) reject(c, static_cast<double>(state_), events);
 }
 
+void AxisGroup::compliant_command(control::CompliantForceLaw& law, const GroupCommand& c, rt::EventSink& events) noexcept {
+  const auto axis = static_cast<Eigen::Index>(c.task_axis);
+  control::ImpedanceCheck check = control::ImpedanceCheck::kOk;
+  switch (c.type) {
+    case GroupCommand::Type::kForceTarget:
+      // A force target presses from where the group tracks; never while disabled or stopping.
+      if (state_ != GroupState::kEnabled) {
+        reject(c, static_cast<double>(state_), events);
+        return;
+      }
+      check = law.set_force_target(axis, c.force_n);
+      break;
+    case GroupCommand::Type::kForceClear: check = law.clear_force_target(axis); break;
+    default: reject(c, kNotImpedance, events); return;  // its stiffness is the sensor's, not a gain
+  }
+  if (check != control::ImpedanceCheck::kOk) reject(c, refusal(check), events);
+}
+
+const control::JointReference& AxisGroup::position_target() const noexcept {
+  const control::CompliantForceLaw* law = laws_[active_law_].compliant;
+  return law != nullptr && controlling_ ? law->command() : reference_.reference();
+}
+
+const control::JointReference& AxisGroup::tracked_reference() const noexcept {
+  const control::CompliantForceLaw* law = laws_[active_law_].compliant;
+  return law != nullptr && controlling_ ? law->tracked() : reference_.reference();
+}
+
 void AxisGroup::impedance_command(const GroupCommand& c, rt::EventSink& events) noexcept {
+  if (control::CompliantForceLaw* compliant = laws_[active_law_].compliant) {
+    compliant_command(*compliant, c, events);
+    return;
+  }
   control::CartesianImpedance* law = laws_[active_law_].impedance;
   if (law == nullptr) {
     reject(c, kNotImpedance, events);
@@ -68,6 +100,15 @@ void AxisGroup::impedance_command(const GroupCommand& c, rt::EventSink& events) 
 }
 
 void AxisGroup::feed_law() noexcept {
+  if (control::CompliantForceLaw* compliant = laws_[active_law_].compliant) {
+    // A stale reading leaves the last displacement with the law.
+    if (displacement_ != nullptr && displacement_->fresh) {
+      control::Vec6 s;
+      for (int k = 0; k < 6; ++k) s[k] = displacement_->s[static_cast<std::size_t>(k)];
+      compliant->set_displacement(s);
+    }
+    return;
+  }
   control::CartesianImpedance* law = laws_[active_law_].impedance;
   if (law == nullptr) return;
   // A fresh reading, in base axes about the tool point (the sensor's origin is the tool point
@@ -90,6 +131,14 @@ void AxisGroup::fill_tool_sample(CycleSample& s) const noexcept {
   for (std::size_t k = 0; k < 4; ++k) s.tcp_quaternion[k] = tcp_valid_ ? quaternion[k] : CycleSample::kNoTcp;
   const control::CartesianImpedance* law = laws_[active_law_].impedance;
   s.impedance = law != nullptr;
+  if (const control::CompliantForceLaw* compliant = laws_[active_law_].compliant) {
+    // The sensed contact force f̂ and the force targets, in the impedance's fields.
+    for (Eigen::Index k = 0; k < 6; ++k) s.wrench[static_cast<std::size_t>(k)] = k < 3 ? compliant->sensed_force()[k] : 0.0;
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      s.force_target_n[static_cast<std::size_t>(k)] = compliant->force_active(k) ? compliant->force_target(k) : CycleSample::kNoTcp;
+    }
+    return;
+  }
   if (law == nullptr) return;
   const control::ImpedanceTelemetry& t = law->telemetry();
   for (Eigen::Index k = 0; k < 6; ++k) {

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "control/compliant/compliant_force_law.hpp"
 #include "control/kinematics/kinematics.hpp"
 #include "control/laws/cartesian_impedance.hpp"
 #include "control/laws/controller.hpp"
@@ -21,6 +22,9 @@ struct LawBundle {
   /// `law` itself when it is the Cartesian impedance (the group feeds it the wrench and passes
   /// it the impedance commands), else null.
   control::CartesianImpedance* impedance = nullptr;
+  /// `law` itself when it is the compliant cell's force law (a position law: the group feeds it
+  /// the sensor's displacement, sends its position command, passes it the force targets).
+  control::CompliantForceLaw* compliant = nullptr;
 };
 
 }  // namespace motion::daemon

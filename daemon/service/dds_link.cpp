@@ -287,6 +287,8 @@ std::string DdsLink::check_state(const dds::Command& command) {
   const config::LawKind law = checked_law_index_ < laws_.size() ? laws_[checked_law_index_] : laws_.front();
   if (impedance) {
     if (law == config::LawKind::kImpedance) return {};
+    // The compliant force law takes force targets; its stiffness is the sensor's, not a gain.
+    if (law == config::LawKind::kCompliantForce && command.kind != dds::CommandKind::kImpedanceGains) return {};
     return std::string(dds::command_kind_name(command.kind)) + " refused: the law in use is " +
            std::string(config::word_of(law)) + ", not impedance" +
            (impedance_checker_ ? " (set-law impedance first, while disabled)" : "");

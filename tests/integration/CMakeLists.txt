@@ -55,3 +55,10 @@ motion_test(ur5_impedance_test LABELS integration
   SOURCES ur5_impedance_test.cpp
   LIBS motion_daemon)
 target_compile_definitions(ur5_impedance_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")
+
+# The compliant-sensor cell's gantry under law compliant_force: free motion with and without the
+# learned feedforward, a force target held, and mismatched feedforward files refused at the key.
+motion_test(compliant_gantry_test LABELS integration
+  SOURCES compliant_gantry_test.cpp
+  LIBS motion_daemon)
+target_compile_definitions(compliant_gantry_test PRIVATE MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")

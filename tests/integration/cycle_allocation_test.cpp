@@ -195,6 +195,38 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   EXPECT_EQ(state_at(kEnd - 10), GroupState::kDisabled);
 }
 
+// The compliant cell's law: its preview windows, the force law and the release ramp run on the
+// trapped thread while the program moves the gantry, a force target presses along z and its
+// clear hands the axis back to the path.
+TEST(CycleAllocation, CompliantForceLawWithoutHeapUse) {
+  const config::Config cfg = config::load_file(std::string(MOTION_EXAMPLES_DIR) + "/compliant_gantry.yaml");
+  constexpr std::uint64_t kEnd = 2500;
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  test::ScriptedTask task(*cycle);
+  GroupCommand force = command(GroupCommand::Type::kForceTarget, 1);
+  force.task_axis = 2;
+  force.force_n = 40.0;
+  GroupCommand clear = command(GroupCommand::Type::kForceClear, 2);
+  clear.task_axis = 2;
+  task.script = {{1000, force}, {1600, clear}, {2200, command(GroupCommand::Type::kDisable, 3)}};
+  task.last_cycle = kEnd;
+  task.samples.reserve(kEnd + 100);
+  task.events.reserve(1000);
+  EXPECT_EQ(trapped_run(cfg, task), 0u);
+  cycle->deactivate();
+  ASSERT_GE(task.samples.size(), kEnd);
+  for (const auto& e : task.events) {
+    EXPECT_NE(e.code, rt::EventCode::kCommandRejected) << "cycle " << e.cycle;
+    EXPECT_NE(e.severity, rt::Severity::kFault) << rt::event_name(e.code) << " at cycle " << e.cycle;
+  }
+  EXPECT_EQ(task.samples.at(900).state, GroupState::kEnabled);
+  EXPECT_EQ(task.samples.at(1100).force_target_n[2], 40.0);
+  EXPECT_TRUE(std::isnan(task.samples.at(1700).force_target_n[2]));
+  EXPECT_GT(cycle->group(0).rms_error(2), 0.0);  // the path moved z
+  EXPECT_EQ(task.samples.at(kEnd - 10).state, GroupState::kDisabled);
+}
+
 // The delta-3's RT paths: the tool point's forward kinematics in every cycle, the program
 // circle through the IK every cycle, and an operator's Cartesian line (its trajectory built in
 // place in the cycle that takes it), all on the trapped thread.

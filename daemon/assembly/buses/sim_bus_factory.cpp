@@ -4,6 +4,7 @@
 #include "control/models/friction.hpp"
 #include "daemon/assembly/assembly.hpp"
 #include "daemon/assembly/bus_factory.hpp"
+#include "daemon/assembly/buses/compliant_cell_bus_factory.hpp"
 #include "daemon/assembly/buses/sim_environment.hpp"
 #include "daemon/assembly/kinematics_factory.hpp"
 #include "daemon/assembly/plant_factory.hpp"
@@ -45,6 +46,7 @@ control::ForceTorqueSensorParams force_sensor_params(const config::ForceSensorCo
 }
 
 std::unique_ptr<drivers::Bus> make_sim_bus(const config::Config& c, const config::BusConfig& b) {
+  if (b.plant == config::PlantKind::kCompliantGantry) return make_compliant_cell_bus(c, b);
   drivers::SimBusParams p;
   p.name = b.name;
   p.period_ns = c.rt.period_us * rt::kNanosPerMicro;
