@@ -240,6 +240,13 @@ std::string canonical_text(const Config& c) {
     k.put(p + "adaptive_ctc.torque_scale", g.adaptive_ctc.torque_scale);
     k.put(p + "adaptive_ctc.constant_bias", g.adaptive_ctc.constant_bias);
     if (g.impedance.enabled) put_impedance(k, p + "impedance.", g.impedance);
+    // Only when given, so that the configs without them keep their hashes.
+    if (!g.feedforward.empty()) k.put_string(p + "feedforward", g.feedforward);
+    if (g.compliant_force.enabled) {
+      k.put(p + "compliant_force.object_stiffness_n_m", g.compliant_force.object_stiffness_n_m);
+      k.put(p + "compliant_force.impact_fraction", g.compliant_force.impact_fraction);
+      k.put(p + "compliant_force.end_effector_feedforward", g.compliant_force.end_effector_feedforward);
+    }
   }
   const DdsConfig& d = c.dds;
   k.put("dds.enabled", d.enabled);

@@ -103,9 +103,6 @@ LawStatus CompliantForceLaw::update(const JointReference& reference, const Joint
   shift_in(desired_, filtered_.head<3>() - config_.tcp_offset_m);
   robot_.apply_window(desired_, filtered_);
   target_ = targets_.col(end_effector_.past);
-  const Vec3 tracked = target_ - config_.tcp_offset_m;
-  tracked_.velocity = (tracked - tracked_.position.head<3>()) / dt_s;
-  tracked_.position = tracked;
 
   // The force law on the measured arm and displacement (a non-finite reading holds its command).
   const Vec3 arm = q + config_.tcp_offset_m;
@@ -128,6 +125,15 @@ LawStatus CompliantForceLaw::update(const JointReference& reference, const Joint
   command_.position = q_c;
   command_.velocity = (q_c - previous_command_) / dt_s;
   previous_command_ = q_c;
+  // What the axes track: the delayed path, and on an axis under force (or on its way back) the
+  // force law's own command, which leaves the path on purpose.
+  Vec3 tracked = target_ - config_.tcp_offset_m;
+  for (int i = 0; i < 3; ++i) {
+    const auto a = static_cast<std::size_t>(i);
+    if (force_[a] || releasing_[a]) tracked[i] = q_c[i];
+  }
+  tracked_.velocity = (tracked - tracked_.position.head<3>()) / dt_s;
+  tracked_.position = tracked;
   return q_c.allFinite() ? LawStatus::kOk : LawStatus::kNonFinite;
 }
 

@@ -61,8 +61,8 @@ class CompliantForceLaw final : public Controller {
   const JointReference& command() const noexcept { return command_; }
   /// x_t(k): the TCP target the command of this cycle is for (the reference delay_cycles() ago).
   const Vec3& target() const noexcept { return target_; }
-  /// The same as axis positions (x_t − o) with its velocity: what the axes track, against which
-  /// the group judges its following error. RT-safe.
+  /// What the axes track, against which the group judges its following error: x_t − o, and on
+  /// an axis under force (or handed back) the command itself. RT-safe.
   const JointReference& tracked() const noexcept { return tracked_; }
   /// f̂ of the last update: the contact part of s_a over the sensor compliance.
   const Vec3& sensed_force() const noexcept { return out_.sensed_force_n; }

@@ -81,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "must be one of: real, sim; got 'rael'; did you mean 'real'?"},
         RangeCase{"anti_windup: back_calculation", "anti_windup: ", "backcalculation",
                   "groups[0].pid.anti_windup", "did you mean 'back_calculation'?"},
-        RangeCase{"law: pid", "law: ", "pdi", "groups[0].law", "must be one of: pid, ctc, robust_ctc, adaptive_ctc, impedance; got 'pdi'"},
+        RangeCase{"law: pid", "law: ", "pdi", "groups[0].law", "must be one of: pid, ctc, robust_ctc, adaptive_ctc, impedance, compliant_force; got 'pdi'"},
         RangeCase{"backend: sim", "backend: ", "can", "buses[0].backend",
                   "must be one of: sim, canopen, ethercat; got 'can'"},
         RangeCase{"plant: rigid_2link", "plant: ", "rigid_3link", "buses[0].plant",
