@@ -72,6 +72,7 @@ void CompliantForceLaw::reset(const JointState& state) noexcept {
   const Vec3 arm = q + config_.tcp_offset_m;
   targets_.colwise() = arm;
   desired_.colwise() = q;
+  still_cycles_ = targets_.cols() + desired_.cols();
   target_ = arm;
   force_ = {};
   releasing_ = {};
@@ -97,7 +98,9 @@ LawStatus CompliantForceLaw::update(const JointReference& reference, const Joint
 
   // The path: this cycle's reference is the newest sample; one new x_d at the robot filter's
   // horizon, then the robot filter's output for now.
-  shift_in(targets_, q_ref + config_.tcp_offset_m);
+  const Vec3 newest = q_ref + config_.tcp_offset_m;
+  still_cycles_ = newest == targets_.col(targets_.cols() - 1) ? still_cycles_ + 1 : 0;
+  shift_in(targets_, newest);
   const Eigen::Index span = end_effector_.past + end_effector_.future + 1;
   end_effector_.apply_window(targets_.middleCols(robot_.future, span), filtered_);
   shift_in(desired_, filtered_.head<3>() - config_.tcp_offset_m);

@@ -68,6 +68,9 @@ class CompliantForceLaw final : public Controller {
   const Vec3& sensed_force() const noexcept { return out_.sensed_force_n; }
   /// Cycles between a reference sample and the command made for it.
   int delay_cycles() const noexcept { return delay_; }
+  /// The reference has been still for long enough that every window holds it: the path's
+  /// command no longer moves (a stop waits for this before the drives are disabled). RT-safe.
+  bool at_rest() const noexcept { return still_cycles_ >= targets_.cols() + desired_.cols(); }
   const CompliantForceLawConfig& config() const noexcept { return config_; }
 
  private:
@@ -78,6 +81,7 @@ class CompliantForceLaw final : public Controller {
   PoseForceLaw force_law_;
   WindowedAcceleration acceleration_;
   int delay_ = 0;
+  Eigen::Index still_cycles_ = 0;  ///< consecutive cycles whose reference equalled the last one
   Eigen::MatrixXd targets_;  ///< x_t(k − n₁ … k + delay): the newest column is this cycle's reference
   Eigen::MatrixXd desired_;  ///< x_d(k − robot.past … k + robot.future) − o
   JointVector filtered_;     ///< one filter output

@@ -72,6 +72,7 @@ void AxisGroup::set_state(GroupState next, rt::EventSink& events) noexcept {
 
 void AxisGroup::start_stop(GroupState after, rt::EventSink& events) noexcept {
   reference_.stop();
+  stop_ramp_done_ = false;
   // A stop that ends in a fault must not be softened into a plain stop by a later request.
   if (state_ == GroupState::kStopping && after_stop_ == GroupState::kFault) after = GroupState::kFault;
   after_stop_ = after;
@@ -158,6 +159,7 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& event
       if (state_ == GroupState::kEnabled || state_ == GroupState::kStopping) {
         after_stop_ = GroupState::kShutdown;
         reference_.stop();
+        stop_ramp_done_ = false;
         set_state(GroupState::kStopping, events);
       } else {
         torque_scale_ = 0.0;
@@ -264,7 +266,12 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, rt::EventSink& e
       if (state_since_ != timing.t_k) reference_.step(timing, events);
       break;
     case GroupState::kStopping:
-      if (reference_.step(timing, events).ramp_done) {
+      // The drives are let go once the reference and the law's own delayed path are at rest.
+      // While the law's path settles the reference holds (no source may start anew).
+      if (stop_ramp_done_) reference_.hold_still();
+      else stop_ramp_done_ = reference_.step(timing, events).ramp_done;
+      if (stop_ramp_done_ && law_at_rest()) {
+        stop_ramp_done_ = false;
         if (after_stop_ == GroupState::kShutdown) torque_scale_ = 1.0;
         set_state(after_stop_, events);
       }

@@ -105,6 +105,8 @@ class AxisGroup {
   const control::JointReference& position_target() const noexcept;
   /// What the axes track: a preview law's delayed reference while it controls, else the reference.
   const control::JointReference& tracked_reference() const noexcept;
+  /// A preview law's delayed path has come to rest too (true for every other law).
+  bool law_at_rest() const noexcept;
   void feed_law() noexcept;
   void fill_tool_sample(CycleSample& s) const noexcept;
   void reject(const GroupCommand& c, double why, rt::EventSink& events) noexcept;
@@ -144,6 +146,7 @@ class AxisGroup {
   control::TaskVector measured_wrench_;  ///< what the impedance law got last (base axes, about the tool point)
   const drivers::DisplacementFeedback* displacement_ = nullptr;
   bool controlling_ = false;  ///< the law ran this cycle
+  bool stop_ramp_done_ = false;  ///< the stop's reference is at rest; the law's may still move
 
   control::JointVector tau_;
   control::JointVector torque_limit_;

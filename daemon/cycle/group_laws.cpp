@@ -68,6 +68,11 @@ const control::JointReference& AxisGroup::position_target() const noexcept {
   return law != nullptr && controlling_ ? law->command() : reference_.reference();
 }
 
+bool AxisGroup::law_at_rest() const noexcept {
+  const control::CompliantForceLaw* law = laws_[active_law_].compliant;
+  return law == nullptr || !controlling_ || law->at_rest();
+}
+
 const control::JointReference& AxisGroup::tracked_reference() const noexcept {
   const control::CompliantForceLaw* law = laws_[active_law_].compliant;
   return law != nullptr && controlling_ ? law->tracked() : reference_.reference();

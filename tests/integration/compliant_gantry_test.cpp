@@ -70,6 +70,8 @@ class CellTask final : public rt::CycleTask {
       if (at == t.cycle) cycle_.commands().try_push(command);
     }
     const bool more = cycle_.run_cycle(t, phases);
+    state.push_back(cycle_.group(0).state());
+    speed_m_s.push_back(bus_.robot().plant().velocity().norm());
     if (cycle_.group(0).state() == daemon::GroupState::kEnabled) {
       const control::RobotReading& r = bus_.reading();
       error_m.push_back((r.true_tcp_m - law_.target()).norm());
@@ -85,7 +87,8 @@ class CellTask final : public rt::CycleTask {
     return more && t.cycle < last_cycle_;
   }
   std::vector<std::pair<std::uint64_t, GroupCommand>> script;
-  std::vector<double> error_m, force_n;
+  std::vector<double> error_m, force_n, speed_m_s;
+  std::vector<daemon::GroupState> state;
   std::vector<rt::Event> events;
 
  private:
@@ -175,6 +178,34 @@ TEST(CompliantGantry, ForceTargetHeldInSteadyState) {
   const double believed_cz = cycle->group(0).compliant_law(0)->config().feedforward.sensor_compliance_m_n.z();
   const double resolution = (cell.robot.sensor.resolution_m + cell.robot.sensor.noise_m) / (true_cz * kForce);
   EXPECT_NEAR(mean, believed_cz / true_cz * kForce, resolution * kForce);
+}
+
+// A disable in the middle of the up move: the stop ramps the reference to rest, and the drives
+// are let go only once the law's delayed path has come to rest too, so the servos hold axes that
+// no longer move (the speed when they are let go is a small fraction of the path's).
+TEST(CompliantGantry, AStopLetsTheDrivesGoOnlyWhenTheDelayedPathIsAtRest) {
+  std::string yaml = read_text(examples() + "/compliant_gantry.yaml");
+  const config::Config cfg = load_variant(yaml);
+  auto cycle = daemon::build_motion_cycle(cfg);
+  cycle->activate();
+  CellTask task(*cycle, 600);
+  GroupCommand disable;
+  disable.type = GroupCommand::Type::kDisable;
+  disable.sequence = 1;
+  task.script = {{60, disable}};  // 0.24 s into the run: the reference is in the up move
+  run(cfg, task);
+  cycle->deactivate();
+  for (const rt::Event& e : task.events) ADD_FAILURE() << rt::event_name(e.code) << " at cycle " << e.cycle;
+  const auto stopped = std::find(task.state.begin() + 60, task.state.end(), daemon::GroupState::kDisabled);
+  ASSERT_NE(stopped, task.state.end());
+  const auto k = static_cast<std::size_t>(stopped - task.state.begin());
+  const double peak = *std::max_element(task.speed_m_s.begin(), task.speed_m_s.end());
+  RecordProperty("stop_cycles", std::to_string(k - 60));
+  RecordProperty("speed_when_let_go_m_s", std::to_string(task.speed_m_s[k]));
+  EXPECT_GT(peak, 0.05);                          // it was moving
+  EXPECT_LT(task.speed_m_s[k], 0.01 * peak);      // and had stopped when the drives were let go
+  // After that the servos hold: nothing moves on.
+  EXPECT_LT(task.speed_m_s.back(), 1e-3);
 }
 
 /// The error the loader reports for a config beside a feedforward file changed by `edit`.
