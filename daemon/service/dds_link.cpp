@@ -244,6 +244,19 @@ std::string DdsLink::check_motion(dds::Command& command) {
 }
 
 std::string DdsLink::check_impedance(const dds::Command& command) {
+  {
+    std::lock_guard<std::mutex> lock(reference_mutex_);
+    const config::LawKind law = checked_law_index_ < laws_.size() ? laws_[checked_law_index_] : laws_.front();
+    // The compliant force law's own rule (control::CompliantForceLaw::set_force_target): a
+    // target is a force the object exerts, never zero (clearing is its own command).
+    if (law == config::LawKind::kCompliantForce) {
+      if (command.kind == dds::CommandKind::kForceTarget && command.force_n == 0.0) {
+        return "force refused on " + std::string(control::task_axis_name(static_cast<Eigen::Index>(command.task_axis))) +
+               ": a target of 0 N (clear it with --target off)";
+      }
+      return {};
+    }
+  }
   if (!impedance_checker_ || impedance_checker_->impedance == nullptr) return {};
   control::CartesianImpedance& law = *impedance_checker_->impedance;
   const auto axis = static_cast<Eigen::Index>(command.task_axis);
