@@ -334,3 +334,49 @@ TEST_F(MotiondDeltaDds, CartesianMovesAreCheckedBeforeAnythingMovesAndTheStateCa
 }
 
 }  // namespace
+
+// The compliant gantry example, program off, as an operator presses its tool on the table.
+class MotiondCompliantDds : public MotiondDds {
+ protected:
+  void SetUp() override {
+    domain_ = std::to_string(motion::test::reserved_dds_domain());
+    std::ifstream in(std::string(MOTION_EXAMPLES_DIR) + "/compliant_gantry.yaml");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    replace(text, "feedforward: learned/compliant_gantry.yaml",
+            "feedforward: " + std::string(MOTION_EXAMPLES_DIR) + "/learned/compliant_gantry.yaml");
+    replace(text, "program:\n  group: gantry", "program:\n  enabled: false\n  group: gantry");
+    text += "dds:\n  domain_id: " + domain_ + "\n";
+    config_path_ = temp_path("compliant_gantry.yaml");
+    std::ofstream(config_path_) << text;
+    daemon_ = std::make_unique<motion::test::BackgroundProcess>(
+        MOTIOND_PATH, std::vector<std::string>{"--config", config_path_, "--clock", "real"}, temp_path("compliant.log"));
+  }
+};
+
+TEST_F(MotiondCompliantDds, ForceTargetsReachTheCompliantLawAndItsRefusalsSayWhy) {
+  const auto disabled = ctl({"force", "--axis", "z", "--target", "40"});
+  EXPECT_EQ(disabled.exit_code, 1) << disabled.output;  // the cycle refuses it: not tracking
+  ASSERT_EQ(ctl({"enable"}).exit_code, 0);
+  ASSERT_TRUE(wait_for_state("enabled"));
+  const double start_z = status()["axes"][2]["position_rad"].get<double>();
+
+  const auto gains = ctl({"impedance", "set", "--axis", "z", "--stiffness", "1500", "--damping", "94"});
+  EXPECT_EQ(gains.exit_code, 1) << gains.output;
+  EXPECT_NE(gains.output.find("compliant_force"), std::string::npos) << gains.output;
+  const auto zero = ctl({"force", "--axis", "z", "--target", "0"});
+  EXPECT_EQ(zero.exit_code, 1) << zero.output;
+  EXPECT_NE(zero.output.find("out_of_limits"), std::string::npos) << zero.output;
+
+  // 40 N on the table 5 mm below the tool: the approach (at 3.5 mm/s) and the contact take about
+  // 2 s; pressed, the axis sits below the start by the gap and the mount's compression.
+  ASSERT_EQ(ctl({"force", "--axis", "z", "--target", "40"}).exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(4000));
+  const auto pressed = status();
+  EXPECT_EQ(pressed["group_state"], "enabled") << pressed.dump();
+  EXPECT_LT(pressed["axes"][2]["position_rad"].get<double>(), start_z - 0.005) << pressed.dump();
+  ASSERT_EQ(ctl({"force", "--axis", "z", "--target", "off"}).exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(status()["group_state"], "enabled");
+}
