@@ -80,9 +80,10 @@ class AxisGroup {
   bool finished() const noexcept { return state_ == GroupState::kFinished; }
   const GroupParams& params() const noexcept { return params_; }
 
-  /// RMS of (reference − position) over the enabled cycles, per axis (rad). Read after the run.
+  /// RMS of (reference − position) over the enabled cycles, per axis (rad), the reference being
+  /// the one the law tracks (tracked_reference()). Read after the run.
   double rms_error(std::size_t axis) const noexcept;
-  /// Largest |reference − position| seen while tracking (rad), any axis.
+  /// Largest |tracked reference − position| seen while tracking (rad), any axis.
   double max_following_error() const noexcept { return max_following_error_; }
 
  private:
