@@ -1,5 +1,5 @@
 motion_test(sim_bus_test LABELS unit
-  SOURCES sim_bus_test.cpp
+  SOURCES sim_bus_test.cpp compliant_cell_bus_test.cpp
   LIBS motion_drivers)
 
 motion_test(cia402_test LABELS unit
