@@ -72,6 +72,7 @@ void AxisGroup::set_state(GroupState next, rt::EventSink& events) noexcept {
 
 void AxisGroup::start_stop(GroupState after, rt::EventSink& events) noexcept {
   reference_.stop();
+  stop_ramp_done_ = false;
   // A stop that ends in a fault must not be softened into a plain stop by a later request.
   if (state_ == GroupState::kStopping && after_stop_ == GroupState::kFault) after = GroupState::kFault;
   after_stop_ = after;
@@ -158,6 +159,7 @@ void AxisGroup::apply(const GroupCommand& c, rt::Nanos t_k, rt::EventSink& event
       if (state_ == GroupState::kEnabled || state_ == GroupState::kStopping) {
         after_stop_ = GroupState::kShutdown;
         reference_.stop();
+        stop_ramp_done_ = false;
         set_state(GroupState::kStopping, events);
       } else {
         torque_scale_ = 0.0;
@@ -264,7 +266,12 @@ void AxisGroup::update_reference(const rt::CycleTiming& timing, rt::EventSink& e
       if (state_since_ != timing.t_k) reference_.step(timing, events);
       break;
     case GroupState::kStopping:
-      if (reference_.step(timing, events).ramp_done) {
+      // The drives are let go once the reference and the law's own delayed path are at rest.
+      // While the law's path settles the reference holds (no source may start anew).
+      if (stop_ramp_done_) reference_.hold_still();
+      else stop_ramp_done_ = reference_.step(timing, events).ramp_done;
+      if (stop_ramp_done_ && law_at_rest()) {
+        stop_ramp_done_ = false;
         if (after_stop_ == GroupState::kShutdown) torque_scale_ = 1.0;
         set_state(after_stop_, events);
       }
@@ -285,6 +292,7 @@ void AxisGroup::compute_torque(const rt::CycleTiming& timing, rt::EventSink& eve
   const bool controlling = state_ == GroupState::kEnabling || state_ == GroupState::kEnabled ||
                            (state_ == GroupState::kStopping && !drive_side_stop_) ||
                            (state_ == GroupState::kShutdown && torque_scale_ > 0.0);
+  controlling_ = controlling;
   if (!controlling) {
     tau_.setZero();
     return;
@@ -328,12 +336,12 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSi
   const CycleFacts facts{bus_fault, timing.overrun_limit_reached, timing.consecutive_overruns, timing.overrun_limit};
   // The tool point of the measured joints (closed form for the delta-3, the chain's FK else).
   tcp_valid_ = kinematics_ != nullptr && kinematics_->forward(state_estimate_.position, tcp_) == control::KinematicsStatus::kOk;
-  safety_.check(situation(), facts, feedback_, reference_.reference(), state_estimate_.velocity, report_);
+  safety_.check(situation(), facts, feedback_, tracked_reference(), state_estimate_.velocity, report_);
   act_on(report_, events);
   sequence(timing, events);
   update_reference(timing, events);
   if (state_ == GroupState::kEnabled) {
-    const control::JointReference& ref = reference_.reference();
+    const control::JointReference& ref = tracked_reference();
     for (Eigen::Index i = 0; i < params_.dof; ++i) {
       const double e = ref.position[i] - state_estimate_.position[i];
       error_sq_sum_[static_cast<std::size_t>(i)] += e * e;
@@ -342,7 +350,7 @@ void AxisGroup::cycle(const rt::CycleTiming& timing, bool bus_fault, rt::EventSi
     ++tracked_cycles_;
   }
   compute_torque(timing, events);
-  writer_.write({drive_goal(), &reference_.reference(), &tau_, &state_estimate_.position}, feedback_, command_);
+  writer_.write({drive_goal(), &position_target(), &tau_, &state_estimate_.position}, feedback_, command_);
 }
 
 void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const noexcept {
@@ -364,7 +372,7 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
     s.torque_nm[a] = command_[a]->target_torque_nm;
     s.reference_rad[a] = ref.position[i];
     s.reference_velocity_rad_s[a] = ref.velocity[i];
-    s.following_error_rad[a] = ref.position[i] - state_estimate_.position[i];
+    s.following_error_rad[a] = tracked_reference().position[i] - state_estimate_.position[i];
     s.statusword[a] = feedback_[a]->statusword;
     s.mode[a] = command_[a]->mode;
   }
