@@ -26,9 +26,14 @@ enum class CommandKind : std::uint8_t {
   kImpedanceGains = 11, ///< the impedance law's K_d, B_d on `task_axis` (ramped, bumpless)
   kForceTarget = 12,    ///< the impedance law regulates the contact force on `task_axis` to `force_n`
   kForceClear = 13,     ///< back to position on `task_axis`
+  /// Identify the group's dynamics: an excitation of `duration_s` designed for the group's model,
+  /// recorded, fitted, and written as a URDF to `path`. The run is motiond's non-RT side's; its
+  /// progress and outcome are in motiond/stats (IdentificationStatus).
+  kIdentify = 14,
 };
 inline constexpr std::uint8_t kCommandKindMin = 1;
-inline constexpr std::uint8_t kCommandKindMax = 13;
+inline constexpr std::uint8_t kCommandKindMax = 14;
+inline constexpr std::size_t kMaxPath = 255;
 
 enum class TrajectoryType : std::uint8_t { kQuintic = 0, kTrapezoidal = 1, kJerkLimited = 2 };
 inline constexpr std::uint8_t kTrajectoryTypeCount = 3;
@@ -75,6 +80,7 @@ struct CommandRequest {
   double stiffness = 0.0;   ///< impedance: K_d
   double damping = 0.0;     ///< impedance: B_d
   double force_n = 0.0;     ///< force: the target (N)
+  std::string path;         ///< identify: the URDF to write (absolute)
 };
 
 inline constexpr std::size_t kMaxWaypoints = rt::kMaxCommandWaypoints;
@@ -110,6 +116,7 @@ struct Command {
   std::array<double, kMaxAxes> checked_from_rad{};
   std::uint8_t task_axis = 0;  ///< impedance, force: 0..5 = x, y, z, rx, ry, rz
   double stiffness = 0.0, damping = 0.0, force_n = 0.0;
+  std::array<char, kMaxPath + 1> path{};  ///< identify: NUL-terminated, absolute
 };
 
 /// The answer to one command.

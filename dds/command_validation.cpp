@@ -75,6 +75,11 @@ std::optional<Verdict> check_state(CommandKind kind, GroupState state) {
     case CommandKind::kImpedanceGains:  // the law in use decides (the owner's state check)
     case CommandKind::kForceClear:
       break;
+    case CommandKind::kIdentify:
+      // The excitation starts with a move from rest, as a trajectory does, on an enabled group.
+      if (state == GroupState::kMoving) return reject(RejectReason::kWrongState, "identify refused" + in + ": wait for the motion to end");
+      if (state != GroupState::kEnabled) return reject(RejectReason::kWrongState, "identify refused" + in + ": enable first");
+      break;
     case CommandKind::kForceTarget:
       // The reach check takes the measured pose, and the force loop acts only while tracking.
       if (state != GroupState::kEnabled && state != GroupState::kMoving) {
@@ -122,6 +127,29 @@ std::optional<Verdict> check_position(double q, const AxisLimits& axis, const st
     return reject(RejectReason::kOutOfLimits, field + " " + fmt(q) + " rad of axis " + axis.name + " outside [" +
                                                   fmt(axis.position_min_rad) + ", " + fmt(axis.position_max_rad) + "]");
   }
+  return std::nullopt;
+}
+
+/// An identify command's own fields: the group served, a positive finite duration, an absolute
+/// path that fits the command.
+std::optional<Verdict> check_identify(const CommandRequest& request, const ValidationContext& context, Command& cmd) {
+  if (!request.group.empty() && request.group != context.group) {
+    return reject(RejectReason::kMalformed, "unknown group '" + request.group + "' (motiond serves group '" + context.group +
+                                                "' over DDS)");
+  }
+  if (!std::isfinite(request.duration_s)) return reject(RejectReason::kNonFinite, "identify: duration is not finite");
+  if (!(request.duration_s > 0.0)) {
+    return reject(RejectReason::kOutOfLimits, "identify: duration " + fmt(request.duration_s) + " s is not positive");
+  }
+  if (request.path.empty() || request.path.front() != '/') {
+    return reject(RejectReason::kMalformed, "identify: output path '" + request.path +
+                                                "' is not absolute (motiond writes it; its working directory is not the client's)");
+  }
+  if (request.path.size() > kMaxPath) {
+    return reject(RejectReason::kMalformed, "identify: output path longer than " + std::to_string(kMaxPath) + " characters");
+  }
+  cmd.duration_s = request.duration_s;
+  std::copy(request.path.begin(), request.path.end(), cmd.path.begin());
   return std::nullopt;
 }
 
@@ -179,6 +207,10 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     if (!std::isfinite(request.duration_s)) return reject(RejectReason::kNonFinite, "duration is not finite");
     if (request.duration_s < 0.0) return reject(RejectReason::kOutOfLimits, "duration " + fmt(request.duration_s) + " s is negative");
     cmd.duration_s = request.duration_s;
+  }
+
+  if (kind == CommandKind::kIdentify) {
+    if (auto v = check_identify(request, context, cmd)) return *v;
   }
 
   if (impedance_kind(kind)) {
@@ -313,11 +345,17 @@ Verdict validate_command(const CommandRequest& request, const ValidationContext&
     case CommandKind::kFaultReset:
     case CommandKind::kMoveCartesian:
     case CommandKind::kForceClear:
+    case CommandKind::kIdentify:
       break;
   }
   if (context.motion_check && motion_kind(kind)) {
     std::string why = context.motion_check(cmd);
     if (!why.empty()) return reject(RejectReason::kOutOfLimits, std::move(why));
+  }
+  if (context.identify_check && kind == CommandKind::kIdentify) {
+    RejectReason reason = RejectReason::kWrongState;
+    std::string why = context.identify_check(cmd, reason);
+    if (!why.empty()) return reject(reason, std::move(why));
   }
   if (context.state_check) {
     std::string why = context.state_check(cmd);

@@ -40,6 +40,11 @@ struct ValidationContext {
   /// discrete-time rule for new gains, the torque limits' reach for a force target, naming the
   /// joint); empty = fine, else why (refused as kOutOfLimits). Unset: not checked.
   std::function<std::string(const Command&)> impedance_check;
+  /// An identify command that passed the checks above, before state_check: what only the owner
+  /// knows (the group's model is a chain it can identify, no identification is running, the
+  /// output path is writable). Empty = fine, else why, with `reason` set (kWrongState unless
+  /// changed). Unset: not checked.
+  std::function<std::string(const Command&, RejectReason& reason)> identify_check;
 };
 
 /// The outcome of validating one request: either an accepted Command, or a reason and a

@@ -15,6 +15,18 @@ const char* group_state_name(GroupState state) noexcept {
   return "unknown";
 }
 
+const char* identification_phase_name(IdentificationPhase phase) noexcept {
+  switch (phase) {
+    case IdentificationPhase::kNone: return "none";
+    case IdentificationPhase::kDesigning: return "designing";
+    case IdentificationPhase::kExciting: return "exciting";
+    case IdentificationPhase::kFitting: return "fitting";
+    case IdentificationPhase::kDone: return "done";
+    case IdentificationPhase::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
 const char* command_kind_name(CommandKind kind) noexcept {
   switch (kind) {
     case CommandKind::kEnable: return "enable";
@@ -30,6 +42,7 @@ const char* command_kind_name(CommandKind kind) noexcept {
     case CommandKind::kImpedanceGains: return "impedance-set";
     case CommandKind::kForceTarget: return "force";
     case CommandKind::kForceClear: return "force-clear";
+    case CommandKind::kIdentify: return "identify";
   }
   return "unknown";
 }

@@ -230,6 +230,7 @@ void TelemetryPublisher::publish_stats(const StatsReport& report, const CommandC
     s.gains().push_back(g);
   }
   for (std::size_t i = 0; i < report.buses.size() && i < kMaxAxes; ++i) s.buses().push_back(to_wire(report.buses[i]));
+  s.identification(to_wire(report.identification));
   if (m.stats->write(&s)) ++m.counters.stats;
 }
 

@@ -39,6 +39,8 @@ struct AxisTelemetry {
   std::uint16_t statusword = 0;      ///< CiA 402 6041h
   std::uint8_t drive_state = 0;      ///< drivers::cia402::DriveState
   std::int8_t mode = 0;              ///< drivers::OperatingMode (6061h)
+  /// The drive's torque reading at the joint (N m); NaN where the drive reports none.
+  double torque_measured_nm = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Every axis of one cycle. Trivially copyable, so the RT side can push it through an SPSC
@@ -73,6 +75,31 @@ struct AxisGains {
   double kaw = 0.0;  ///< back-calculation gain (1/s)
 };
 
+/// Where the last identify command's run is (motionctl identify shows it).
+enum class IdentificationPhase : std::uint8_t {
+  kNone = 0,       ///< no identify command since start
+  kDesigning = 1,  ///< the excitation is being designed for the group's model
+  kExciting = 2,   ///< the group plays it; every cycle is recorded
+  kFitting = 3,    ///< least squares and the consistent model
+  kDone = 4,       ///< the URDF is written
+  kFailed = 5,     ///< stopped, faulted or refused by the fit; nothing written; the message says why
+};
+inline constexpr std::uint8_t kIdentificationPhaseCount = 6;
+
+const char* identification_phase_name(IdentificationPhase phase) noexcept;
+
+struct IdentificationStatus {
+  std::uint64_t request_id = 0;  ///< the identify command's; 0 = none since start
+  IdentificationPhase phase = IdentificationPhase::kNone;
+  double progress = 0.0;         ///< exciting: fraction of the excitation's cycles recorded
+  std::string path;
+  std::string message;           ///< failed: the reason; done: what was written
+  double condition_number = 0.0;  ///< of the recorded run's column-scaled base regressor
+  std::vector<double> r_squared;  ///< per joint, recorded against the identified model's torque
+
+  bool finished() const noexcept { return phase == IdentificationPhase::kDone || phase == IdentificationPhase::kFailed; }
+};
+
 /// Drop counters the daemon owns (its RT queues). Cumulative since start.
 struct QueueDrops {
   std::uint64_t state = 0;    ///< CycleTelemetry the RT side could not push
@@ -100,6 +127,7 @@ struct StatsReport {
   GroupState group_state = GroupState::kDisabled;
   std::vector<AxisGains> gains;  ///< one per axis, group order
   std::vector<BusReport> buses;  ///< one per bus, config order (sized once, at set-up)
+  IdentificationStatus identification;
 };
 
 /// A histogram as a subscriber sees it.
@@ -153,6 +181,7 @@ struct StatsSample {
   std::vector<std::string> axis_names;
   std::vector<AxisGains> gains;
   std::vector<BusDiagnosticsSample> buses;
+  IdentificationStatus identification;
 };
 
 /// motiond/state as a subscriber sees it: consecutive (or decimated) cycles.

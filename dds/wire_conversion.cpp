@@ -23,6 +23,7 @@ void to_wire(const CycleTelemetry& in, msg::CycleSample& out) {
     s.statusword(a.statusword);
     s.drive_state(a.drive_state);
     s.mode(static_cast<char>(a.mode));
+    s.torque_measured_nm(a.torque_measured_nm);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.tcp_valid(in.tcp_valid);
@@ -64,6 +65,7 @@ CycleTelemetry from_wire(const msg::CycleSample& in, GroupState group_state) {
     a.statusword = s.statusword();
     a.drive_state = s.drive_state();
     a.mode = static_cast<std::int8_t>(s.mode());
+    a.torque_measured_nm = s.torque_measured_nm();
   }
   out.tcp_valid = in.tcp_valid();
   if (out.tcp_valid) out.tcp_m = {in.tcp_x_m(), in.tcp_y_m(), in.tcp_z_m()};
@@ -226,6 +228,32 @@ BusDiagnosticsSample from_wire(const msg::BusDiagnostics& in) {
   return out;
 }
 
+msg::IdentificationStatus to_wire(const IdentificationStatus& in) {
+  msg::IdentificationStatus out;
+  out.request_id(in.request_id);
+  out.phase(static_cast<std::uint8_t>(in.phase));
+  out.progress(in.progress);
+  out.path(in.path.substr(0, kMaxPath));
+  out.message(in.message.substr(0, 255));
+  out.condition_number(in.condition_number);
+  const std::size_t n = std::min(in.r_squared.size(), kMaxAxes);
+  out.r_squared().assign(in.r_squared.begin(), in.r_squared.begin() + static_cast<std::ptrdiff_t>(n));
+  return out;
+}
+
+IdentificationStatus from_wire(const msg::IdentificationStatus& in) {
+  IdentificationStatus out;
+  out.request_id = in.request_id();
+  // An unknown phase from a newer daemon reads as a failure: never as a success.
+  out.phase = in.phase() < kIdentificationPhaseCount ? static_cast<IdentificationPhase>(in.phase()) : IdentificationPhase::kFailed;
+  out.progress = in.progress();
+  out.path = in.path().to_string();
+  out.message = in.message().to_string();
+  out.condition_number = in.condition_number();
+  out.r_squared = in.r_squared();
+  return out;
+}
+
 StatsSample from_wire(const msg::Stats& in) {
   StatsSample out;
   out.stamp = in.stamp_ns();
@@ -253,6 +281,7 @@ StatsSample from_wire(const msg::Stats& in) {
   for (const auto& n : in.axis_names()) out.axis_names.push_back(n.to_string());
   for (const auto& g : in.gains()) out.gains.push_back(AxisGains{g.kp(), g.ki(), g.kd(), g.kaw()});
   for (const auto& b : in.buses()) out.buses.push_back(from_wire(b));
+  out.identification = from_wire(in.identification());
   return out;
 }
 
@@ -318,6 +347,7 @@ msg::Command to_wire(const CommandRequest& in) {
   out.stiffness(in.stiffness);
   out.damping(in.damping);
   out.force_n(in.force_n);
+  out.path(in.path.substr(0, kMaxPath));
   return out;
 }
 
@@ -343,6 +373,7 @@ CommandRequest from_wire(const msg::Command& in) {
   out.stiffness = in.stiffness();
   out.damping = in.damping();
   out.force_n = in.force_n();
+  out.path = in.path().to_string();
   return out;
 }
 

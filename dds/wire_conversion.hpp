@@ -20,6 +20,8 @@ msg::SignedHistogramData to_wire(const rt::SignedHistogram& in);
 SignedHistogramSummary from_wire(const msg::SignedHistogramData& in);
 msg::BusDiagnostics to_wire(const BusReport& in);
 BusDiagnosticsSample from_wire(const msg::BusDiagnostics& in);
+msg::IdentificationStatus to_wire(const IdentificationStatus& in);
+IdentificationStatus from_wire(const msg::IdentificationStatus& in);
 StatsSample from_wire(const msg::Stats& in);
 
 msg::Event to_wire(const rt::Event& in);

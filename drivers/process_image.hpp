@@ -31,6 +31,9 @@ struct AxisFeedback {
   rt::Nanos sample_time_ns = 0; ///< when the drive sampled it, on the master's time base
   rt::Nanos received_ns = 0;    ///< when the master received it
   bool fresh = false;           ///< true only when new data arrived in this cycle
+  /// The drive's inputs carry its torque (6077h): false when its PDOs do not, and torque_nm is
+  /// then no reading (left 0 so that the safety monitor's finiteness check holds).
+  bool torque_reported = true;
 };
 
 /// One axis's outputs to the drive.

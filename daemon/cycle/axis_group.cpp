@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "daemon/cycle/measured_torque.hpp"
 #include "drivers/cia402/drive_state.hpp"
 
 namespace motion::daemon {
@@ -362,6 +363,7 @@ void AxisGroup::fill_sample(const rt::CycleTiming& timing, CycleSample& s) const
     s.position_rad[a] = state_estimate_.position[i];
     s.velocity_rad_s[a] = state_estimate_.velocity[i];
     s.torque_nm[a] = command_[a]->target_torque_nm;
+    s.torque_measured_nm[a] = measured_torque(*feedback_[a]);
     s.reference_rad[a] = ref.position[i];
     s.reference_velocity_rad_s[a] = ref.velocity[i];
     s.following_error_rad[a] = ref.position[i] - state_estimate_.position[i];

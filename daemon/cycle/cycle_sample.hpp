@@ -37,6 +37,8 @@ struct CycleSample {
   std::array<double, rt::kMaxAxes> position_rad{};
   std::array<double, rt::kMaxAxes> velocity_rad_s{};   ///< the estimate the law used
   std::array<double, rt::kMaxAxes> torque_nm{};        ///< commanded (after limits)
+  /// The drive's torque reading at the joint (N m), NaN where the drive reports none.
+  std::array<double, rt::kMaxAxes> torque_measured_nm{};
   std::array<double, rt::kMaxAxes> reference_rad{};
   std::array<double, rt::kMaxAxes> reference_velocity_rad_s{};
   std::array<double, rt::kMaxAxes> following_error_rad{};

@@ -14,6 +14,7 @@
 #include "daemon/assembly/kinematics_factory.hpp"
 #include "daemon/assembly/law_factory.hpp"
 #include "daemon/cycle/trajectory_command.hpp"
+#include "daemon/service/identification_setup.hpp"
 #include "dds/command_types.hpp"
 #include "dds/motiond_dds.hpp"
 #include "drivers/cia402/drive_state.hpp"
@@ -144,6 +145,7 @@ bool translate(const dds::Command& in, std::size_t axis_count, const std::vector
       out.type = GroupCommand::Type::kForceClear;
       out.task_axis = in.task_axis;
       return true;
+    case dds::CommandKind::kIdentify: return false;  // the daemon's identification run takes it, not the cycle
     case dds::CommandKind::kSetLaw: {
       const std::optional<config::LawKind> law = config::parse_word<config::LawKind>(in.law.data());
       const auto it = law ? std::find(laws.begin(), laws.end(), *law) : laws.end();
@@ -166,9 +168,13 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
       report_(std::make_unique<dds::StatsReport>()) {
   const std::size_t axis_count = config.groups.front().axes.size();
   auto handler = [this, axis_count](const dds::Command& command) {
+    if (command.kind == dds::CommandKind::kIdentify) {
+      // Checked by check_identify; false only if another run started in between ("busy").
+      return identification_ && identification_->start(command.request_id, command.duration_s, command.path.data());
+    }
     GroupCommand c;
     if (!translate(command, axis_count, laws_, c)) return false;  // answered "busy"; see the reply log
-    if (!cycle_.remote_commands().try_push(c)) {
+    if (!push(c)) {
       ++commands_dropped_;
       return false;
     }
@@ -194,6 +200,8 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
   setup.validation.motion_check = [this](dds::Command& c) { return check_motion(c); };
   setup.validation.state_check = [this](const dds::Command& c) { return check_state(c); };
   setup.validation.impedance_check = [this](const dds::Command& c) { return check_impedance(c); };
+  setup.validation.identify_check = [this](const dds::Command& c, dds::RejectReason& r) { return check_identify(c, r); };
+  identification_ = make_identification(config, g, [this](const GroupCommand& c) { return push(c); }, no_identification_);
   // The command thread's own impedance law (the cycle has its own), to put each impedance
   // command to the law's own rules before it is queued.
   if (std::find(laws_.begin(), laws_.end(), config::LawKind::kImpedance) != laws_.end()) {
@@ -208,7 +216,21 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
                config.dds.domain_id);
 }
 
-DdsLink::~DdsLink() = default;
+// The identification's worker stops (and joins) before the DDS side it reports through goes.
+DdsLink::~DdsLink() { identification_.reset(); }
+
+bool DdsLink::push(const GroupCommand& c) {
+  std::lock_guard<std::mutex> lock(push_mutex_);
+  return cycle_.remote_commands().try_push(c);
+}
+
+std::string DdsLink::check_identify(const dds::Command& command, dds::RejectReason& reason) {
+  reason = dds::RejectReason::kWrongState;
+  if (!identification_) return no_identification_;
+  if (std::string why = identification_->busy(); !why.empty()) return why;
+  reason = dds::RejectReason::kMalformed;
+  return output_path_refusal(command.path.data());
+}
 
 std::string DdsLink::check_motion(dds::Command& command) {
   if (command.kind == dds::CommandKind::kMoveCartesian) {
@@ -326,6 +348,7 @@ void DdsLink::on_sample(const CycleSample& s) {
     a.statusword = s.statusword[i];
     a.drive_state = static_cast<std::uint8_t>(drivers::cia402::decode_state(s.statusword[i]));
     a.mode = static_cast<std::int8_t>(s.mode[i]);
+    a.torque_measured_nm = s.torque_measured_nm[i];
   }
   t.tcp_valid = s.tcp_valid;
   t.tcp_m = s.tcp_m;
@@ -335,6 +358,7 @@ void DdsLink::on_sample(const CycleSample& s) {
   t.force_target_n = s.force_target_n;
   last_state_ = s.state;
   dds_->publish_cycle(t);
+  if (identification_) identification_->on_sample(s);
 }
 
 void DdsLink::on_event(const rt::Event& event) { dds_->publish_event(event); }
@@ -343,7 +367,11 @@ void DdsLink::tick() {
   // motiond/state goes out in batches of dds.state_batch as configured: a partly filled batch is
   // written only when the publisher closes (a flush on every tick would cut them short).
   const rt::Nanos now = rt::monotonic_now();
-  if (!dds_->stats_due(now)) return;
+  // An identification's phase change goes out at once, so motionctl shows it as it happens.
+  const std::uint64_t changes = identification_ ? identification_->changes() : 0;
+  const bool due = dds_->stats_due(now);
+  if (!due && changes == identification_published_) return;
+  identification_published_ = changes;
   dds::StatsReport* report = report_.get();
   report->stamp = now;
   report->period = loop_.config().period_ns;
@@ -357,6 +385,7 @@ void DdsLink::tick() {
   report->version = "motiond 0.1.0";
   report->law = config::word_of(law_index_ < laws_.size() ? laws_[law_index_] : laws_.front());
   report->group_state = wire_state(last_state_, moving_);
+  if (identification_) report->identification = identification_->status();
   dds_->publish_stats(*report);
 }
 

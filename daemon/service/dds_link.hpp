@@ -12,6 +12,7 @@
 #include "daemon/cycle/cycle_sample.hpp"
 #include "daemon/cycle/law_bundle.hpp"
 #include "daemon/cycle/motion_cycle.hpp"
+#include "daemon/service/identification_run.hpp"
 #include "rt/cycle_loop.hpp"
 #include "rt/event.hpp"
 
@@ -19,6 +20,7 @@ namespace motion::dds {
 class MotiondDds;
 struct Command;
 struct StatsReport;
+enum class RejectReason : std::uint8_t;
 }  // namespace motion::dds
 
 namespace motion::daemon {
@@ -76,6 +78,15 @@ class DdsLink {
   GroupState last_state_ = GroupState::kDisabled;
   bool moving_ = false;
   std::uint64_t commands_dropped_ = 0;
+  /// The remote command ring has two producers, the command thread and the identification's
+  /// worker: each push holds this (the cycle's pop side takes no lock).
+  std::mutex push_mutex_;
+  bool push(const GroupCommand& c);
+  /// `motionctl identify`: null when the group's model cannot be identified (why in no_identification_).
+  std::unique_ptr<IdentificationRun> identification_;
+  std::string no_identification_;
+  std::uint64_t identification_published_ = 0;  ///< its changes() last published
+  std::string check_identify(const dds::Command& command, dds::RejectReason& reason);
 };
 
 }  // namespace motion::daemon

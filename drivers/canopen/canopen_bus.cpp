@@ -88,6 +88,7 @@ CanOpenBus::CanOpenBus(const CanOpenBusParams& params, std::unique_ptr<CanPort> 
     for (std::size_t n = 0; n < tx.size(); ++n) {
       ax.tpdo[n] = tx[n];
       if (tx[n].contains(PdoField::kTimestamp)) ax.timestamp_tpdo = static_cast<int>(n);
+      ax.torque_mapped = ax.torque_mapped || tx[n].contains(PdoField::kTorqueActual);
       routes_[cob::tpdo(static_cast<int>(n), a.node_id)] = {Kind::kTpdo, static_cast<std::uint8_t>(i),
                                                             static_cast<std::uint8_t>(n)};
     }
@@ -381,6 +382,7 @@ BusStatus CanOpenBus::receive(rt::Nanos t_k, ProcessImage& image, EventSink& eve
       fb.position_rad = a.scaling.counts_to_rad(a.in.position);
       fb.velocity_rad_s = a.scaling.counts_s_to_rad_s(a.in.velocity);
       fb.torque_nm = a.scaling.permille_to_nm(a.in.torque);
+      fb.torque_reported = a.torque_mapped;
       fb.statusword = a.in.statusword;
       fb.mode_display = cia402::decode_mode(a.in.mode_display);
       fb.error_code = a.in.error_code;

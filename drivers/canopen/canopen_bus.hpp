@@ -75,6 +75,7 @@ class CanOpenBus final : public Bus {
     std::uint8_t tpdo_all_mask = 0;
     std::uint8_t tpdo_seen_mask = 0;
     int timestamp_tpdo = -1;  ///< TPDO carrying 1013h, or −1
+    bool torque_mapped = false;  ///< some TPDO carries 6077h
     cia402::AxisScaling scaling;
     RawInputs in{};
     HeartbeatConsumer heartbeat;

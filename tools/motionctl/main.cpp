@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "dds/motion_client.hpp"
+#include "tools/motionctl/identify_run.hpp"
 #include "tools/motionctl/recording.hpp"
 #include "tools/motionctl/stats_view.hpp"
 #include "tools/motionctl/status_view.hpp"
@@ -289,6 +290,12 @@ int main(int argc, char** argv) {
   record->add_option("--duration", record_s, "seconds")->required()->check(CLI::PositiveNumber);
   record->add_option("--out", record_out, "CSV file")->required();
 
+  auto* identify = app.add_subcommand("identify", "identify the group's dynamics: motiond excites it, records, fits and writes a URDF");
+  motion::motionctl::IdentifyRequest identify_request;
+  identify->add_option("--group", identify_request.group, "the group (default: the one motiond serves)");
+  identify->add_option("--duration", identify_request.duration_s, "seconds of excitation (after a move to its start)")->required();
+  identify->add_option("--out", identify_request.out, "the URDF motiond writes: an absolute path (motiond's working directory is not this one)")->required();
+
   auto* plot = app.add_subcommand("plot", "plot a recording (tracking, following error) to PNG");
   std::string plot_in, plot_out;
   plot->add_option("csv", plot_in, "recording")->required()->check(CLI::ExistingFile);
@@ -440,6 +447,10 @@ int main(int argc, char** argv) {
         }
       }
       Session(g, true).command(r);
+    }
+    if (identify->parsed()) {
+      Session s(g, true);
+      return motion::motionctl::run_identify(s.client(), identify_request, g.json, g.timeout_s);
     }
     if (record->parsed()) {
       std::mutex m;

@@ -13,6 +13,9 @@ void write_csv(const std::string& path, const std::vector<std::string>& axis_nam
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "cycle,t_s";
   for (const auto& n : axis_names) out << ',' << n << "_q," << n << "_qd," << n << "_tau," << n << "_ref," << n << "_ferr," << n << "_state";
+  // The drives' torque readings after every axis's block, so the six-column blocks plot_csv
+  // reads stay where they are (motion-ident writes and reads the same layout).
+  for (const auto& n : axis_names) out << ',' << n << "_tau_meas";
   out << '\n';
   out.precision(17);
   const rt::Nanos t0 = cycles.empty() ? 0 : cycles.front().t_k;
@@ -23,6 +26,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& axis_nam
       out << ',' << a.position_rad << ',' << a.velocity_rad_s << ',' << a.torque_nm << ',' << a.reference_rad << ','
           << a.following_error_rad << ',' << static_cast<int>(a.drive_state);
     }
+    for (std::size_t i = 0; i < axis_names.size(); ++i) out << ',' << c.axes[i].torque_measured_nm;
     out << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);

@@ -29,3 +29,14 @@ target_compile_definitions(identified_model_test PRIVATE MOTION_CONFIG_SOURCE_DI
   MOTION_IDENTIFIED_URDF="${CMAKE_CURRENT_BINARY_DIR}/ur5_identified_none.urdf")
 add_test(NAME identified_model_tracks COMMAND identified_model_test)
 set_tests_properties(identified_model_tracks PROPERTIES LABELS study FIXTURES_REQUIRED ur5_identified TIMEOUT 120)
+
+# motionctl identify against the real motiond on the simulated UR5-like arm, over DDS: the URDF it
+# writes, the recording motionctl record takes beside it, motion-ident fit on that recording, and
+# the refusals and a stop.
+motion_test(motiond_identify_test LABELS integration
+  SOURCES motiond_identify_test.cpp
+  LIBS motion_ident_tool motion_test_subprocess nlohmann_json::nlohmann_json)
+target_compile_definitions(motiond_identify_test PRIVATE MOTIOND_PATH="$<TARGET_FILE:motiond>"
+  MOTIONCTL_PATH="$<TARGET_FILE:motionctl>" MOTION_IDENT_PATH="$<TARGET_FILE:motion-ident>"
+  MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+add_dependencies(motiond_identify_test motiond motionctl motion-ident)

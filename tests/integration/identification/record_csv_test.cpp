@@ -1,9 +1,10 @@
-// The recording format: what motionctl record writes, motion-ident fit reads (the command as
-// the torque, half a cycle late), and the drive's torque column where it is there.
+// The recording format: what motionctl record writes, motion-ident fit reads: the drive's torque
+// reading (<axis>_tau_meas) as the measured torque, NaN where a drive reports none.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -31,22 +32,30 @@ TEST(RecordCsv, ReadsWhatMotionctlRecordWrites) {
     for (std::size_t i = 0; i < 2; ++i) {
       cycles[k].axes[i].position_rad = 0.1 * static_cast<double>(k) + static_cast<double>(i);
       cycles[k].axes[i].torque_nm = -3.0 * static_cast<double>(k) + static_cast<double>(i);
+      cycles[k].axes[i].torque_measured_nm = 7.0 * static_cast<double>(k) - static_cast<double>(i);
       cycles[k].axes[i].drive_state = k == 2 && i == 1 ? 3 : kEnabled;
     }
   }
+  cycles[3].axes[0].torque_measured_nm = std::nan("");  // a drive with no reading in that cycle
   const std::string path = temp_file("motionctl.csv");
   motionctl::write_csv(path, {"a", "b"}, cycles);
   const ident::Recording r = read_recording_csv(path, {"a", "b"});
   std::filesystem::remove(path);
   ASSERT_EQ(r.rows(), 5);
-  EXPECT_EQ(r.torque_timing, ident::TorqueTiming::kCommanded);  // no drive torque column: the command
+  // The drive's reading, not the command, is the measured torque.
+  EXPECT_EQ(r.torque_timing, ident::TorqueTiming::kMeasured);
   EXPECT_NEAR(r.period_s, 2e-3, 1e-12);
   for (Eigen::Index k = 0; k < 5; ++k) {
     EXPECT_EQ(r.cycle[static_cast<std::size_t>(k)], 40u + static_cast<std::uint64_t>(k));
     EXPECT_EQ(r.enabled[static_cast<std::size_t>(k)], k != 2);
     for (Eigen::Index i = 0; i < 2; ++i) {
       EXPECT_DOUBLE_EQ(r.position_rad(k, i), cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].position_rad);
-      EXPECT_DOUBLE_EQ(r.torque_nm(k, i), cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].torque_nm);
+      const double measured = cycles[static_cast<std::size_t>(k)].axes[static_cast<std::size_t>(i)].torque_measured_nm;
+      if (std::isnan(measured)) {
+        EXPECT_TRUE(std::isnan(r.torque_nm(k, i)));
+      } else {
+        EXPECT_DOUBLE_EQ(r.torque_nm(k, i), measured);
+      }
     }
   }
 }
