@@ -1,5 +1,5 @@
 // `motionctl identify` against the real motiond: the daemon on the simulated bus (the UR5-like
-// arm; the plant has each joint's friction, the group's model ur5.urdf has none) and the real
+// arm with friction, computed torque with friction feedforward) and the real
 // motionctl over DDS on a domain of this process's own, loopback and shared memory only.
 // The identified URDF must load as a group's `model:` and predict the torques `motionctl record`
 // recorded during the run; `motion-ident fit` must fit that same recording (its <axis>_tau_meas
@@ -43,9 +43,13 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-/// The UR5-like arm on the simulated bus, computed torque on the group's model ur5.urdf (no
-/// friction) with the plant's friction unmodelled. The position ranges are the identification
-/// study's self-collision-free bounds; every axis starts inside its range.
+/// The UR5-like arm on the simulated bus under computed torque. With no `model` the laws take the
+/// plant's own (ur5.urdf, the axes' friction as feedforward): the run to identify from. (The
+/// group's model cannot be ur5.urdf apart from the plant here: a file without friction leaves
+/// computed torque no feedforward, and 0.1 N m of Coulomb friction on the wrists' inertias of
+/// 1e-4 kg m² is beyond what its feedback holds within the following-error limit.) With a
+/// `model`, the same machine with that file as the group's model. The position ranges are the
+/// identification study's self-collision-free bounds; every axis starts inside its range.
 std::string arm_config(int domain, const std::string& model) {
   struct Axis {
     const char* name;
@@ -68,7 +72,7 @@ std::string arm_config(int domain, const std::string& model) {
   y << "buses:\n  - name: sim0\n    backend: sim\n    plant: chain\n    robot: " << MOTION_ROBOTS_DIR << "/ur5.urdf\n"
     << "    substeps: 5\n    axes: [shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3]\n"
     << "groups:\n  - name: arm\n    axes: [shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3]\n"
-    << "    model: " << model << "\n    law: ctc\n    ctc:\n      gains:\n";
+    << (model.empty() ? "    friction_feedforward: true\n" : "    model: " + model + "\n") << "    law: ctc\n    ctc:\n      gains:\n";
   for (int i = 0; i < 6; ++i) y << "        - {natural_frequency_rad_s: 40.0, damping_ratio: 1.0}\n";
   y << "program:\n  enabled: false\n  group: arm\n  waypoints:\n    - [0.0, -1.6, 0.0, -0.7, 0.0, 0.0]\n";
   return y.str();
@@ -79,7 +83,7 @@ class MotiondIdentify : public ::testing::Test {
   void SetUp() override {
     domain_ = test::reserved_dds_domain();
     config_path_ = temp_path("motiond.yaml");
-    std::ofstream(config_path_) << arm_config(domain_, std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf");
+    std::ofstream(config_path_) << arm_config(domain_, "");
     daemon_log_ = temp_path("motiond.log");
     daemon_ = std::make_unique<test::BackgroundProcess>(MOTIOND_PATH, std::vector<std::string>{"--config", config_path_},
                                                         daemon_log_);
@@ -129,7 +133,8 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
   const std::string csv = temp_path("run.csv");
   // motionctl record beside the run, long enough for the design, the move to the start, the
   // excitation and the fit.
-  test::BackgroundProcess record(MOTIONCTL_PATH, ctl_args({"record", "--duration", "40", "--out", csv}), temp_path("record.log"));
+  test::ProcessResult recorded;
+  std::jthread record([&] { recorded = ctl({"record", "--duration", "30", "--out", csv}); });
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const auto r = ctl({"--json", "identify", "--duration", "6", "--out", urdf});
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -148,9 +153,8 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
 
   // Its torques against what the drives reported over the whole recording (hold, the move to the
   // start, the excitation): a second look at data motiond's fit did not choose.
-  for (int i = 0; i < 600 && !std::filesystem::exists(csv); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_EQ(record.terminate(std::chrono::seconds(60)), 0);
-  ASSERT_TRUE(std::filesystem::exists(csv));
+  record.join();
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
   const ident::Recording recording = ident_tool::read_recording_csv(csv, kJoints);
   EXPECT_EQ(recording.torque_timing, ident::TorqueTiming::kMeasured) << "the <axis>_tau_meas column is read";
   ident::SampleReport report;
@@ -161,7 +165,9 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
 
   // motion-ident fit takes the same recording.
   const std::string refit = temp_path("refit.urdf");
-  const auto fit = run_process(MOTION_IDENT_PATH, {"fit", "--robot", std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf", "--record", csv, "--out", refit});
+  std::vector<std::string> fit_args{"fit", "--robot", std::string(MOTION_ROBOTS_DIR) + "/ur5.urdf", "--record", csv, "--out", refit, "--axes"};
+  fit_args.insert(fit_args.end(), kJoints.begin(), kJoints.end());
+  const auto fit = run_process(MOTION_IDENT_PATH, fit_args);
   EXPECT_EQ(fit.exit_code, 0) << fit.output;
   EXPECT_NO_THROW(control::load_urdf(refit));
   for (const auto& f : {urdf, csv, refit}) std::filesystem::remove(f);
@@ -189,10 +195,10 @@ TEST_F(MotiondIdentify, RefusalsAndAStopSayWhyAndWriteNothing) {
   test::BackgroundProcess run(MOTIONCTL_PATH, ctl_args({"identify", "--duration", "20", "--out", urdf}), log);
   bool exciting = false;
   for (int i = 0; i < 1200 && !exciting; ++i) {
-    exciting = read_file(log).find("identify: exciting 5 %") != std::string::npos;
+    exciting = read_file(log).find("identify: exciting") != std::string::npos;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_TRUE(exciting) << read_file(log);
+  ASSERT_TRUE(exciting) << read_file(log) << read_file(daemon_log_);
   // A second run while this one plays is refused, naming the one running.
   refused({"--duration", "5", "--out", urdf}, "wait for the motion to end");
   ASSERT_EQ(ctl({"stop"}).exit_code, 0);
