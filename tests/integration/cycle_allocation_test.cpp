@@ -193,6 +193,16 @@ TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   EXPECT_EQ(task.samples.at(8600 + 500 + 300).source, daemon::MotionSource::kExcitation);
   EXPECT_EQ(task.samples.at(10290).source, daemon::MotionSource::kHold);
   EXPECT_EQ(state_at(kEnd - 10), GroupState::kDisabled);
+  // Each sample carries the drive's torque reading: on the simulated bus the torque it applied
+  // since the last cycle, the command of the cycle before (none near its rating here).
+  std::size_t measured = 0;
+  for (std::size_t k = 1; k < task.samples.size(); ++k) {
+    const daemon::CycleSample& s = task.samples[k];
+    if (s.source != daemon::MotionSource::kExcitation || s.cycle != task.samples[k - 1].cycle + 1) continue;
+    for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(s.torque_measured_nm[i], task.samples[k - 1].torque_nm[i]) << "cycle " << s.cycle;
+    ++measured;
+  }
+  EXPECT_GT(measured, 900u);  // the excitation's period of 1 s
 }
 
 // The delta-3's RT paths: the tool point's forward kinematics in every cycle, the program

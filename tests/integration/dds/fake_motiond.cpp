@@ -126,6 +126,8 @@ void FakeMotiond::apply(const Command& c) {
     case CommandKind::kForceTarget:
     case CommandKind::kForceClear:
       break;  // the fake's law is PID (motiond itself refuses these then)
+    case CommandKind::kIdentify:
+      break;  // the fake identifies nothing (motiond itself: tests/integration/identification)
   }
 }
 

@@ -138,13 +138,15 @@ TEST_F(MotionctlTest, RecordWritesEveryCycleAndPlotMakesAPng) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("cycle,t_s,shoulder_q,shoulder_qd,shoulder_tau,shoulder_ref,shoulder_ferr,shoulder_state,elbow_q", 0), 0u);
+  // The drives' torque readings after both axes' six columns.
+  EXPECT_EQ(line.substr(line.size() - std::string(",shoulder_tau_meas,elbow_tau_meas").size()), ",shoulder_tau_meas,elbow_tau_meas");
   std::uint64_t previous = 0, rows = 0;
   while (std::getline(in, line)) {
     const std::uint64_t cycle = std::stoull(line.substr(0, line.find(',')));
     if (rows > 0) {
       ASSERT_EQ(cycle, previous + 1) << "row " << rows;
     }
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13);
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 15);  // 2 + 6 per axis + 1 per axis
     previous = cycle;
     ++rows;
   }

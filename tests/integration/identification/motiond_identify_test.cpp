@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -162,6 +163,11 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
   ASSERT_GT(samples.rows(), 500);
   const std::vector<ident::JointFit> fits = ident::compare_torques(samples.tau, ident::predicted_torque(identified, samples));
   for (std::size_t j = 0; j < fits.size(); ++j) EXPECT_GT(fits[j].r_squared, 0.9) << kJoints[j];
+  std::printf("motiond: %s; condition number %.4g\nR^2 per joint, motiond's fit | the whole recording (%lld states):\n",
+              outcome.value("message", "").c_str(), outcome.value("condition_number", 0.0), static_cast<long long>(samples.rows()));
+  for (std::size_t j = 0; j < fits.size(); ++j) {
+    std::printf("  %-14s %.6f | %.6f\n", kJoints[j].c_str(), outcome["r_squared"].value(kJoints[j], 0.0), fits[j].r_squared);
+  }
 
   // motion-ident fit takes the same recording.
   const std::string refit = temp_path("refit.urdf");

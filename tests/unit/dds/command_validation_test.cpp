@@ -458,3 +458,68 @@ TEST(CommandValidation, TheLawsOwnRulesComeAfterTheStateCheckAndRefuseAsOutOfLim
 
 }  // namespace
 }  // namespace motion::dds
+
+namespace motion::dds {
+namespace {
+
+CommandRequest identify(double duration_s, std::string path) {
+  CommandRequest r = request(CommandKind::kIdentify);
+  r.duration_s = duration_s;
+  r.path = std::move(path);
+  return r;
+}
+
+TEST(CommandValidation, IdentifyNeedsAnIdleEnabledGroupAPositiveDurationAndAnAbsolutePath) {
+  ValidationContext c = context();
+  c.group = "arm";
+  const Verdict ok = validate_command(identify(12.5, "/tmp/arm.urdf"), c);
+  ASSERT_TRUE(ok.accepted()) << ok.message;
+  EXPECT_EQ(ok.command.duration_s, 12.5);
+  EXPECT_STREQ(ok.command.path.data(), "/tmp/arm.urdf");
+  // Not enabled, or moving: refused as a wrong state, saying what to do.
+  for (GroupState s : {GroupState::kDisabled, GroupState::kEnabling, GroupState::kFault, GroupState::kStopping}) {
+    const Verdict v = validate_command(identify(5.0, "/tmp/a.urdf"), context(s));
+    EXPECT_EQ(v.reason, RejectReason::kWrongState);
+    EXPECT_NE(v.message.find("enable first"), std::string::npos) << v.message;
+  }
+  EXPECT_NE(validate_command(identify(5.0, "/tmp/a.urdf"), context(GroupState::kMoving)).message.find("wait for the motion"),
+            std::string::npos);
+  // The duration: positive and finite.
+  EXPECT_EQ(reason(identify(0.0, "/tmp/a.urdf"), c), RejectReason::kOutOfLimits);
+  EXPECT_EQ(reason(identify(-1.0, "/tmp/a.urdf"), c), RejectReason::kOutOfLimits);
+  EXPECT_EQ(reason(identify(kNaN, "/tmp/a.urdf"), c), RejectReason::kNonFinite);
+  EXPECT_EQ(reason(identify(kInf, "/tmp/a.urdf"), c), RejectReason::kNonFinite);
+  // The path: absolute (motiond's working directory is not the client's), and short enough.
+  const Verdict relative = validate_command(identify(5.0, "arm.urdf"), c);
+  EXPECT_EQ(relative.reason, RejectReason::kMalformed);
+  EXPECT_NE(relative.message.find("not absolute"), std::string::npos) << relative.message;
+  EXPECT_EQ(reason(identify(5.0, ""), c), RejectReason::kMalformed);
+  EXPECT_EQ(reason(identify(5.0, "/" + std::string(kMaxPath, 'a')), c), RejectReason::kMalformed);
+  EXPECT_TRUE(validate_command(identify(5.0, "/" + std::string(kMaxPath - 1, 'a')), c).accepted());
+  // Another group than the one served.
+  CommandRequest other = identify(5.0, "/tmp/a.urdf");
+  other.group = "gantry";
+  EXPECT_EQ(reason(other, c), RejectReason::kMalformed);
+}
+
+TEST(CommandValidation, TheOwnersIdentifyCheckRefusesWithItsReasonAndOnlyIdentify) {
+  ValidationContext c = context();
+  int calls = 0;
+  c.identify_check = [&](const Command& cmd, RejectReason& r) -> std::string {
+    ++calls;
+    EXPECT_EQ(cmd.kind, CommandKind::kIdentify);
+    r = RejectReason::kMalformed;
+    return std::string("cannot write ") + cmd.path.data();
+  };
+  const Verdict v = validate_command(identify(5.0, "/ro/a.urdf"), c);
+  EXPECT_EQ(v.reason, RejectReason::kMalformed);
+  EXPECT_EQ(v.message, "cannot write /ro/a.urdf");
+  EXPECT_EQ(calls, 1);
+  // Not asked about a refused identify, nor about other commands.
+  EXPECT_EQ(reason(identify(-1.0, "/ro/a.urdf"), c), RejectReason::kOutOfLimits);
+  EXPECT_TRUE(validate_command(move({"shoulder"}, {0.5}), c).accepted());
+  EXPECT_EQ(calls, 1);
+}
+
+}  // namespace
+}  // namespace motion::dds

@@ -249,6 +249,50 @@ TEST(WireConversion, StatsCarryEachBusBlockThroughCdr) {
   EXPECT_EQ(back.buses[1].dc_phase_error.count, 0u);
 }
 
+// The drive's torque reading travels per axis, and its absence (NaN) stays an absence.
+TEST(WireConversion, MeasuredTorqueRoundTripsAndNoReadingStaysNaN) {
+  CycleTelemetry c;
+  c.axis_count = 3;
+  c.axes[0].torque_nm = 1.0;
+  c.axes[0].torque_measured_nm = -2.5;
+  c.axes[1].torque_measured_nm = 0.125;
+  // axes[2] keeps the default: no reading
+  msg::CycleSample s;
+  to_wire(c, s);
+  const CycleTelemetry back = from_wire(through_cdr<msg::CycleSamplePubSubType>(s), GroupState::kEnabled);
+  EXPECT_EQ(back.axes[0].torque_measured_nm, -2.5);
+  EXPECT_EQ(back.axes[0].torque_nm, 1.0);
+  EXPECT_EQ(back.axes[1].torque_measured_nm, 0.125);
+  EXPECT_TRUE(std::isnan(back.axes[2].torque_measured_nm));
+}
+
+// The identification's state in motiond/stats: phase, progress, path, reason and figures.
+TEST(WireConversion, IdentificationStatusRoundTripsInStats) {
+  IdentificationStatus in;
+  in.request_id = 99;
+  in.phase = IdentificationPhase::kFailed;
+  in.progress = 0.375;
+  in.path = "/tmp/arm_id.urdf";
+  in.message = "the group left enabled (stopping) in cycle 1234 while exciting: nothing written";
+  in.condition_number = 27.5;
+  in.r_squared = {0.99, 0.5, -0.25};
+  msg::Stats wire;
+  wire.identification(to_wire(in));
+  const IdentificationStatus back = from_wire(through_cdr<msg::StatsPubSubType>(wire)).identification;
+  EXPECT_EQ(back.request_id, 99u);
+  EXPECT_EQ(back.phase, IdentificationPhase::kFailed);
+  EXPECT_TRUE(back.finished());
+  EXPECT_EQ(back.progress, 0.375);
+  EXPECT_EQ(back.path, in.path);
+  EXPECT_EQ(back.message, in.message);
+  EXPECT_EQ(back.condition_number, 27.5);
+  EXPECT_EQ(back.r_squared, in.r_squared);
+  // A phase this reader does not know reads as a failure, never as done.
+  msg::IdentificationStatus odd = to_wire(in);
+  odd.phase(200);
+  EXPECT_EQ(from_wire(odd).phase, IdentificationPhase::kFailed);
+}
+
 TEST(WireConversion, StateBatchOfFullSizeFitsItsType) {
   msg::StateBatch batch;
   for (int n = 0; n < 8; ++n) batch.axis_names().push_back(std::string(32, 'x'));
