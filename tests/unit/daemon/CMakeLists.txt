@@ -24,3 +24,10 @@ set_tests_properties(cycle_includes PROPERTIES LABELS unit TIMEOUT 120)
 motion_test(excitation_source_test LABELS unit
   SOURCES excitation_source_test.cpp
   LIBS motion_cycle motion_alloc_trap)
+
+# motiond's identification run (motionctl identify) without the cycle: the command it sends,
+# samples from the model's own dynamics, NaN cycles, a stop, a run too poorly excited.
+motion_test(identification_run_test LABELS unit
+  SOURCES identification_run_test.cpp
+  LIBS motion_daemon)
+target_compile_definitions(identification_run_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
