@@ -216,8 +216,12 @@ DdsLink::DdsLink(const config::Config& config, rt::CycleLoop& loop, MotionCycle&
                config.dds.domain_id);
 }
 
-// The identification's worker stops (and joins) before the DDS side it reports through goes.
-DdsLink::~DdsLink() { identification_.reset(); }
+// The command server (whose thread starts runs) goes first, then the identification run (whose
+// worker it joins); the cycle, which the worker's commands go to, outlives both.
+DdsLink::~DdsLink() {
+  dds_.reset();
+  identification_.reset();
+}
 
 bool DdsLink::push(const GroupCommand& c) {
   std::lock_guard<std::mutex> lock(push_mutex_);

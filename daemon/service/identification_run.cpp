@@ -231,8 +231,8 @@ bool IdentificationRun::design_and_send() {
   }
   sent_ = true;
   status_.condition_number = design.condition_number;  // the design's, until the fit's replaces it
-  status_.message = std::to_string(periods) + (periods == 1 ? " period of " : " periods of ") + number(period_s) + " s, " + std::to_string(kHarmonics) +
-                    " harmonics, design condition number " + number(design.condition_number);
+  status_.message = std::to_string(periods) + (periods == 1 ? " period of " : " periods of ") + number(period_s) + " s, " +
+                    std::to_string(kHarmonics) + " harmonics, design condition number " + number(design.condition_number);
   spdlog::info("identification {}: excitation {}", status_.request_id, status_.message);
   set_phase(IdentificationPhase::kExciting);
   return true;
