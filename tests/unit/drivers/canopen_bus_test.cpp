@@ -136,8 +136,29 @@ TEST(CanOpenBus, ReceiveScalesTpdosAndMarksOnlyCompleteAxesFresh) {
   EXPECT_DOUBLE_EQ(img.feedback[0].position_rad, std::numbers::pi / 2.0);
   EXPECT_DOUBLE_EQ(img.feedback[0].velocity_rad_s, 2.0 * std::numbers::pi);
   EXPECT_DOUBLE_EQ(img.feedback[0].torque_nm, 1.0);
+  EXPECT_TRUE(img.feedback[0].torque_reported);
   EXPECT_EQ(img.feedback[0].statusword, 0x0227);
   EXPECT_EQ(ev.n, 0u);
+}
+
+// A drive whose TPDOs carry no 6077h reports no torque: flagged, so that the cycle's samples
+// carry NaN for it instead of a zero that would read as a measurement.
+TEST(CanOpenBus, ADriveWithoutTorqueActualInItsTpdosReportsNoTorque) {
+  CanOpenBusParams p = two_axes();
+  p.axes[1].tpdos = {{{{0x6041, 0}, {0x6064, 0}}, "y:2"}, {{{0x606C, 0}}, "y:3"}};
+  Fixture f(p);
+  Recorder ev;
+  ProcessImage img;
+  for (std::uint32_t node : {1u, 2u}) {
+    f.port->push(tpdo(0x180 + node, {0x27, 0x02, 0x00, 0x04, 0x00, 0x00}));
+    f.port->push(tpdo(0x280 + node, node == 1 ? std::vector<std::uint8_t>{0x00, 0x10, 0x00, 0x00, 0xF4, 0x01}
+                                              : std::vector<std::uint8_t>{0x00, 0x10, 0x00, 0x00}));
+  }
+  EXPECT_EQ(f.bus->receive(0, img, ev), BusStatus::kOk);
+  ASSERT_TRUE(img.feedback[0].fresh && img.feedback[1].fresh);
+  EXPECT_TRUE(img.feedback[0].torque_reported);
+  EXPECT_FALSE(img.feedback[1].torque_reported);
+  EXPECT_DOUBLE_EQ(img.feedback[1].torque_nm, 0.0);  // finite: the safety monitor's check holds
 }
 
 TEST(CanOpenBus, EmcyIsAnEventWithItsRawBytesAndAFaultStatuswordIsADriveFaultOnce) {
