@@ -1,7 +1,5 @@
 #include "daemon/service/identification_run.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
