@@ -30,4 +30,5 @@ motion_test(excitation_source_test LABELS unit
 motion_test(identification_run_test LABELS unit
   SOURCES identification_run_test.cpp
   LIBS motion_daemon)
-target_compile_definitions(identification_run_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+target_compile_definitions(identification_run_test PRIVATE MOTION_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots"
+  MOTION_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/config/examples")

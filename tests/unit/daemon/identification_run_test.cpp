@@ -13,8 +13,10 @@
 #include <mutex>
 #include <thread>
 
+#include "config/loader.hpp"
 #include "control/io/urdf_loader.hpp"
 #include "control/models/chain_dynamics.hpp"
+#include "daemon/service/identification_setup.hpp"
 
 namespace motion::daemon {
 namespace {
@@ -111,6 +113,30 @@ class Run : public ::testing::Test {
   std::unique_ptr<IdentificationRun> run_;
   std::uint64_t cycle_ = 100;
 };
+
+// What motiond can identify: a group whose model is a serial chain; the refusals name why.
+TEST(IdentificationSetup, OnlyAGroupWithASerialChainModelCanBeIdentified) {
+  const auto send = [](const GroupCommand&) { return true; };
+  std::string why;
+  const config::Config delta = config::load_file(MOTION_EXAMPLES_DIR "/delta_circle.yaml");
+  EXPECT_EQ(make_identification(delta, delta.groups[0], send, why), nullptr);
+  EXPECT_NE(why.find("is a delta-3"), std::string::npos) << why;
+  why.clear();
+  const config::Config two_link = config::load_embedded_default();  // the 2-link plant, no robot file
+  EXPECT_EQ(make_identification(two_link, two_link.groups[0], send, why), nullptr);
+  EXPECT_NE(why.find("has no robot model file"), std::string::npos) << why;
+  why.clear();
+  const config::Config ur5 = config::load_file(MOTION_EXAMPLES_DIR "/ur5_ctc.yaml");
+  EXPECT_NE(make_identification(ur5, ur5.groups[0], send, why), nullptr) << why;
+  EXPECT_TRUE(why.empty()) << why;
+}
+
+TEST(IdentificationSetup, TheOutputPathMustBeWritable) {
+  EXPECT_NE(output_path_refusal("/nonexistent-dir/x.urdf").find("/nonexistent-dir does not exist"), std::string::npos);
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  EXPECT_NE(output_path_refusal(dir).find("is a directory"), std::string::npos);
+  EXPECT_EQ(output_path_refusal(temp_path("fine.urdf")), "");
+}
 
 TEST(IdentificationFill, WholePeriodsOfAtMostTenSecondsFillTheDuration) {
   int periods = 0;
