@@ -145,6 +145,7 @@ void IdentificationRun::on_sample(const CycleSample& s) {
       for (std::size_t i = 0; i < s.axis_count && i < rt::kMaxAxes; ++i) {
         r.q[i] = s.position_rad[i];
         r.tau[i] = s.torque_measured_nm[i];
+        r.ref[i] = s.reference_rad[i];
         r.enabled = r.enabled && drivers::cia402::decode_state(s.statusword[i]) == drivers::cia402::DriveState::kOperationEnabled;
       }
       rows_.push_back(r);
@@ -249,6 +250,7 @@ void IdentificationRun::fit_and_write() {
     recording.torque_timing = ident::TorqueTiming::kMeasured;
     recording.position_rad.resize(rows, n);
     recording.torque_nm.resize(rows, n);
+    recording.reference_rad.resize(rows, n);
     for (Eigen::Index k = 0; k < rows; ++k) {
       const Row& r = rows_[static_cast<std::size_t>(k)];
       recording.cycle.push_back(r.cycle);
@@ -256,6 +258,7 @@ void IdentificationRun::fit_and_write() {
       for (Eigen::Index j = 0; j < n; ++j) {
         recording.position_rad(k, j) = r.q[static_cast<std::size_t>(j)];
         recording.torque_nm(k, j) = r.tau[static_cast<std::size_t>(j)];
+        recording.reference_rad(k, j) = r.ref[static_cast<std::size_t>(j)];
       }
     }
   }

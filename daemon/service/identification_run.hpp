@@ -67,7 +67,7 @@ class IdentificationRun {
   struct Row {
     std::uint64_t cycle = 0;
     bool enabled = false;
-    std::array<double, rt::kMaxAxes> q{}, tau{};
+    std::array<double, rt::kMaxAxes> q{}, tau{}, ref{};  ///< ref: the fit's instruments
   };
   void work();
   bool design_and_send();
