@@ -60,7 +60,7 @@ struct CycleTelemetry {
   /// The tool's orientation, a unit quaternion (w, x, y, z); NaN when tcp_valid is false.
   std::array<double, 4> tcp_quaternion{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                                        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  /// The impedance law is in use: its measured wrench (fx, fy, fz N; tx, ty, tz N m; base axes,
+  /// An interaction law (impedance or compliant_force) is in use: its measured wrench (fx, fy, fz N; tx, ty, tz N m; base axes,
   /// about the tool point) and force targets (x, y, z; NaN where position-controlled).
   bool impedance = false;
   std::array<double, 6> wrench{};

@@ -51,7 +51,8 @@ struct CycleSample {
   /// The tool's orientation as a unit quaternion (w, x, y, z), base frame; identity for a tool
   /// that does not turn (the delta-3), NaN when tcp_valid is false.
   std::array<double, 4> tcp_quaternion{kNoTcp, kNoTcp, kNoTcp, kNoTcp};
-  /// The active law is the Cartesian impedance: the wrench and force targets below are its.
+  /// The active law is an interaction law (the Cartesian impedance, or compliant_force): the
+  /// wrench and force targets below are its (compliant_force: the sensed contact force, no torque).
   bool impedance = false;
   /// The measured wrench the law used: fx, fy, fz (N), tx, ty, tz (N m), base axes, torque about
   /// the tool point (the environment's wrench on the tool); zero without a sensor.

@@ -135,7 +135,7 @@ void AxisGroup::fill_tool_sample(CycleSample& s) const noexcept {
   for (std::size_t k = 0; k < 3; ++k) s.tcp_m[k] = tcp_valid_ ? tcp_.position_m[static_cast<Eigen::Index>(k)] : CycleSample::kNoTcp;
   for (std::size_t k = 0; k < 4; ++k) s.tcp_quaternion[k] = tcp_valid_ ? quaternion[k] : CycleSample::kNoTcp;
   const control::CartesianImpedance* law = laws_[active_law_].impedance;
-  s.impedance = law != nullptr;
+  s.impedance = law != nullptr || laws_[active_law_].compliant != nullptr;
   if (const control::CompliantForceLaw* compliant = laws_[active_law_].compliant) {
     // The sensed contact force f̂ and the force targets, in the impedance's fields.
     for (Eigen::Index k = 0; k < 6; ++k) s.wrench[static_cast<std::size_t>(k)] = k < 3 ? compliant->sensed_force()[k] : 0.0;

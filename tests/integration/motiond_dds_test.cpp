@@ -376,7 +376,12 @@ TEST_F(MotiondCompliantDds, ForceTargetsReachTheCompliantLawAndItsRefusalsSayWhy
   const auto pressed = status();
   EXPECT_EQ(pressed["group_state"], "enabled") << pressed.dump();
   EXPECT_LT(pressed["axes"][2]["position_rad"].get<double>(), start_z - 0.005) << pressed.dump();
+  // The state carries the law's target and the force it senses (the table's on the tool).
+  EXPECT_EQ(pressed["impedance"]["force_target_n"]["z"].get<double>(), 40.0) << pressed.dump();
+  EXPECT_NEAR(pressed["impedance"]["wrench"]["fz_n"].get<double>(), 40.0, 0.02 * 40.0) << pressed.dump();
+  EXPECT_TRUE(pressed["impedance"]["force_target_n"]["x"].is_null()) << pressed.dump();
   ASSERT_EQ(ctl({"force", "--axis", "z", "--target", "off"}).exit_code, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(status()["group_state"], "enabled");
+  EXPECT_TRUE(status()["impedance"]["force_target_n"]["z"].is_null());
 }

@@ -101,6 +101,7 @@ class Run : public ::testing::Test {
     dynamics_.inverse_dynamics(before.position, before.velocity, before.acceleration, tau);
     for (Eigen::Index i = 0; i < model_.dof(); ++i) {
       s.position_rad[static_cast<std::size_t>(i)] = now.position[i];
+      s.reference_rad[static_cast<std::size_t>(i)] = now.position[i];  // on its reference
       s.torque_measured_nm[static_cast<std::size_t>(i)] = tau[i] + kViscous * before.velocity[i];
     }
     return s;
