@@ -14,6 +14,7 @@
 #include "control/identification/physical_parameters.hpp"
 #include "control/identification/zero_phase_filter.hpp"
 #include "control/models/rnea.hpp"
+#include "pendulum_record.hpp"
 #include "random_chain.hpp"
 
 namespace motion::ident {
@@ -40,61 +41,16 @@ TEST(ZeroPhaseLowPass, HasNoLagAndTheButterworthGainSquared) {
   }
 }
 
-// A single joint (a pendulum with friction) recorded through a zero-order hold at 1 kHz.
+// The pendulum of pendulum_record.hpp with its parameter layout (no armature).
 struct Pendulum {
-  control::ChainModel model = [] {
-    control::ChainJointSpec s;
-    s.name = "j1";
-    s.link_name = "l1";
-    s.axis = control::Vec3::UnitY();
-    s.link.mass_kg = 2.0;
-    s.link.com_m = control::Vec3(0.3, 0.0, 0.0);
-    s.link.inertia_kgm2 = control::Mat3::Identity() * 0.02;
-    s.friction.coulomb_nm = 0.4;
-    s.friction.static_nm = 0.4;
-    s.friction.viscous_nm_s = 0.3;
-    return control::ChainModel("pendulum", {s}, control::Vec3(0.0, 0.0, -9.81));
-  }();
+  control::ChainModel model = testing::pendulum_model();
   ParameterLayout layout{1, [] {
                            JointTerms t;
                            t.armature = false;
                            return t;
                          }()};
 
-  // Exact torque along a Fourier trajectory; row k's torque is the one that acts around t_k
-  // (measured timing: half a cycle earlier, as a zero-order hold reports it).
-  Recording record(double seconds, double amplitude = 1.0) const {
-    FourierExcitation e;
-    e.period_s = 4.0;
-    e.a = Eigen::MatrixXd(1, 3);
-    e.b = Eigen::MatrixXd(1, 3);
-    e.a << 1.0, -0.5, 0.3;
-    e.b << 0.4, 0.2, -0.6;
-    e.a *= amplitude;
-    e.b *= amplitude;
-    e.offset_rad = control::JointVector::Zero(1);
-    e.make_rest_at_start();
-    Recording r;
-    r.joints = {"j1"};
-    r.period_s = 1e-3;
-    const auto rows = static_cast<Eigen::Index>(seconds / r.period_s);
-    r.position_rad.resize(rows, 1);
-    r.torque_nm.resize(rows, 1);
-    control::ChainData data(model);
-    control::JointVector q, qd, qdd, tau;
-    for (Eigen::Index k = 0; k < rows; ++k) {
-      const double t = static_cast<double>(k) * r.period_s;
-      e.sample(t, q, qd, qdd);
-      r.position_rad(k, 0) = q[0];
-      e.sample(t - 0.5 * r.period_s, q, qd, qdd);
-      control::rnea(model, data, q, qd, qdd, tau);
-      r.torque_nm(k, 0) = tau[0] + model.spec(0).friction.torque(qd[0]);
-      r.cycle.push_back(static_cast<std::uint64_t>(k) + 100);
-      r.enabled.push_back(true);
-    }
-    r.torque_timing = TorqueTiming::kMeasured;
-    return r;
-  }
+  Recording record(double seconds, double amplitude = 1.0) const { return testing::pendulum_record(model, seconds, amplitude); }
 };
 
 TEST(PrepareSamples, NanCyclesAreReportedAndNeverEnterTheFit) {
