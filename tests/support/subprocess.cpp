@@ -79,8 +79,13 @@ BackgroundProcess::~BackgroundProcess() {
 int BackgroundProcess::terminate(std::chrono::milliseconds grace) {
   if (pid_ <= 0) return -1;
   kill(pid_, SIGTERM);
+  return wait(grace);
+}
+
+int BackgroundProcess::wait(std::chrono::milliseconds timeout) {
+  if (pid_ <= 0) return -1;
   int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + grace;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (waitpid(pid_, &status, WNOHANG) == 0) {
     if (std::chrono::steady_clock::now() >= deadline) {
       kill(pid_, SIGKILL);

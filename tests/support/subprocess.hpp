@@ -28,6 +28,9 @@ class BackgroundProcess {
   /// its test with the process's log instead of stalling the whole run).
   static constexpr int kHung = -2;
   int terminate(std::chrono::milliseconds grace = std::chrono::seconds(20));
+  /// Waits at most `timeout` for the process to exit by itself; its exit code, or kHung after a
+  /// SIGKILL.
+  int wait(std::chrono::milliseconds timeout = std::chrono::seconds(20));
 
  private:
   pid_t pid_ = -1;

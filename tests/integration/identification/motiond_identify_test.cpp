@@ -216,7 +216,7 @@ TEST_F(MotiondIdentify, RefusalsAndAStopSayWhyAndWriteNothing) {
   const std::string text = read_file(log);
   EXPECT_TRUE(failed) << text;
   EXPECT_NE(text.find("the group left enabled (stopping)"), std::string::npos) << text;
-  EXPECT_EQ(run.terminate(), 1) << text;
+  EXPECT_EQ(run.wait(), 1) << text;  // motionctl exits by itself once it has said why
   EXPECT_FALSE(std::filesystem::exists(urdf));
   std::filesystem::remove(log);
 }
