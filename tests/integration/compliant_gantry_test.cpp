@@ -30,6 +30,7 @@
 #include "daemon/assembly/config_checks.hpp"
 #include "drivers/sim/compliant_cell_bus.hpp"
 #include "rt/clock.hpp"
+#include "tests/support/text.hpp"
 
 namespace motion {
 namespace {
@@ -37,20 +38,6 @@ namespace {
 using daemon::GroupCommand;
 
 std::string examples() { return std::string(MOTION_EXAMPLES_DIR); }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 /// The example's text as if it were a file beside it (its feedforward path resolves there).
 config::Config load_variant(const std::string& yaml, const std::string& dir = examples()) {
@@ -113,10 +100,10 @@ double rms(const std::vector<double>& v) {
 /// RMS error of one pass of the back-and-forth path (the program once), with or without the
 /// end-effector feedforward.
 double free_motion_rms(bool end_effector) {
-  std::string yaml = read_text(examples() + "/compliant_gantry.yaml");
-  yaml = replaced(yaml, "  repeat: true", "  repeat: false");
+  std::string yaml = test::read_all(examples() + "/compliant_gantry.yaml");
+  yaml = test::replace_once(yaml, "  repeat: true", "  repeat: false");
   if (!end_effector) {
-    yaml = replaced(yaml, "      impact_fraction: 0.2", "      impact_fraction: 0.2\n      end_effector_feedforward: false");
+    yaml = test::replace_once(yaml, "      impact_fraction: 0.2", "      impact_fraction: 0.2\n      end_effector_feedforward: false");
   }
   const config::Config cfg = load_variant(yaml);
   auto cycle = daemon::build_motion_cycle(cfg);
@@ -144,7 +131,7 @@ TEST(CompliantGantry, ForceTargetHeldInSteadyState) {
   constexpr std::uint64_t kForceOn = 100;       // after 0.4 s at rest
   constexpr std::uint64_t kEnd = kForceOn + 875;  // 3.5 s: the 5 mm approach, contact and settling
   constexpr std::size_t kWindow = 50;           // the last 0.2 s are the steady state
-  std::string yaml = read_text(examples() + "/compliant_gantry.yaml");
+  std::string yaml = test::read_all(examples() + "/compliant_gantry.yaml");
   yaml = yaml.substr(0, yaml.find("program:")) + "program:\n  enabled: false\n";
   const config::Config cfg = load_variant(yaml);
   auto cycle = daemon::build_motion_cycle(cfg);
@@ -184,7 +171,7 @@ TEST(CompliantGantry, ForceTargetHeldInSteadyState) {
 // are let go only once the law's delayed path has come to rest too, so the servos hold axes that
 // no longer move (the speed when they are let go is a small fraction of the path's).
 TEST(CompliantGantry, AStopLetsTheDrivesGoOnlyWhenTheDelayedPathIsAtRest) {
-  std::string yaml = read_text(examples() + "/compliant_gantry.yaml");
+  std::string yaml = test::read_all(examples() + "/compliant_gantry.yaml");
   const config::Config cfg = load_variant(yaml);
   auto cycle = daemon::build_motion_cycle(cfg);
   cycle->activate();
@@ -214,12 +201,12 @@ config::ConfigError refusal(const std::string& from, const std::string& to) {
       std::filesystem::temp_directory_path() / ("compliant_ff_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                                                 "_" + std::to_string(std::hash<std::string>{}(to)));
   std::filesystem::create_directories(dir / "learned");
-  const std::string file = read_text(examples() + "/learned/compliant_gantry.yaml");
+  const std::string file = test::read_all(examples() + "/learned/compliant_gantry.yaml");
   {
     std::ofstream out(dir / "learned" / "compliant_gantry.yaml");
-    out << replaced(file, from, to);
+    out << test::replace_once(file, from, to);
   }
-  const std::string yaml = read_text(examples() + "/compliant_gantry.yaml");
+  const std::string yaml = test::read_all(examples() + "/compliant_gantry.yaml");
   config::ConfigError error;
   try {
     (void)load_variant(yaml, dir.string());

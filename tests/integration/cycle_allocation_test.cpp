@@ -21,6 +21,7 @@
 #include "rt/sanitizer.hpp"
 #include "tests/integration/scripted_task.hpp"
 #include "tests/support/alloc_trap.hpp"
+#include "tests/support/text.hpp"
 
 namespace motion {
 namespace {
@@ -83,28 +84,14 @@ GroupCommand move_to(std::uint64_t sequence, control::MotionShape shape, double 
   return m;
 }
 
-std::string test_read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 // Every kind of command an operator (or the e-stop input) can send, through the trapped cycle:
 // the command path (ring, re-check, trajectory planning, law switch, gain swap, stops) must be
 // as allocation-free as the steady state. Each command's effect is checked, so none was a no-op.
 TEST(CycleAllocation, EveryCommandKindWithoutHeapUse) {
   std::string yaml(config::embedded_default_yaml());
-  yaml = replaced(yaml, "program:\n  enabled: true", "program:\n  enabled: false");
+  yaml = test::replace_once(yaml, "program:\n  enabled: true", "program:\n  enabled: false");
   // Computed torque prepared beside PID, for set-law.
-  yaml = replaced(yaml, "    pid:\n      anti_windup",
+  yaml = test::replace_once(yaml, "    pid:\n      anti_windup",
                   "    ctc:\n      gains:\n        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n"
                   "        - {natural_frequency_rad_s: 30.0, damping_ratio: 1.0}\n    pid:\n      anti_windup");
   const config::Config cfg = config::load_string(yaml, "every_command.yaml");
@@ -289,8 +276,8 @@ TEST(CycleAllocation, DeltaCircleAndCartesianLineWithoutHeapUse) {
     EXPECT_TRUE(task.samples.back().tcp_valid);
   }
   {
-    std::string yaml = test_read(example);
-    yaml = replaced(yaml, "program:\n  group: delta", "program:\n  enabled: false\n  group: delta");
+    std::string yaml = test::read_all(example);
+    yaml = test::replace_once(yaml, "program:\n  group: delta", "program:\n  enabled: false\n  group: delta");
     const config::Config cfg = config::load_string(yaml, example);
     auto cycle = daemon::build_motion_cycle(cfg);
     cycle->activate();
