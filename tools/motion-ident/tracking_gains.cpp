@@ -20,6 +20,20 @@ control::Mat3 parallel_axis(const control::Vec3& d) {
   return d.squaredNorm() * control::Mat3::Identity() - d * d.transpose();
 }
 
+/// Calls `take(q)` on the run's states: 400 of one period of `e` (its start, q(0), first) and
+/// as many on the straight path from `rest` to that start.
+template <typename Take>
+void for_each_run_state(const ident::FourierExcitation& e, const control::JointVector& rest, Take&& take) {
+  control::JointVector q, qd, qdd, start;
+  e.sample(0.0, start, qd, qdd);
+  constexpr int kSamples = 400;
+  for (int k = 0; k < kSamples; ++k) {
+    e.sample(e.period_s * k / kSamples, q, qd, qdd);
+    take(q);
+    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
+  }
+}
+
 }  // namespace
 
 control::ChainModel with_payload(const control::ChainModel& model, const PayloadBound& p) {
@@ -54,8 +68,6 @@ InertiaRange inertia_range(const control::ChainModel& model, const ident::Fourie
   const Eigen::Index n = model.dof();
   InertiaRange range{control::JointVector::Constant(n, std::numeric_limits<double>::infinity()), control::JointVector::Zero(n)};
   control::JointMatrix m;
-  control::JointVector q, qd, qdd, start;
-  e.sample(0.0, start, qd, qdd);
   const auto take = [&](const control::JointVector& at) {
     dynamics.mass_matrix(at, m);
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -63,13 +75,7 @@ InertiaRange inertia_range(const control::ChainModel& model, const ident::Fourie
       range.high[j] = std::max(range.high[j], m(j, j));
     }
   };
-  constexpr int kSamples = 400;
-  for (int k = 0; k < kSamples; ++k) {
-    e.sample(e.period_s * k / kSamples, q, qd, qdd);
-    take(q);
-    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
-  }
-  take(start);
+  for_each_run_state(e, rest, take);
   return range;
 }
 
@@ -78,19 +84,13 @@ control::JointVector unmodelled_torque_bound(const control::ChainModel& model, c
   const control::ChainModel loaded = with_payload(model, payload);
   control::ChainDynamics with(loaded), without(model);
   const Eigen::Index n = model.dof();
-  control::JointVector bound = control::JointVector::Zero(n), g1, g0, q, qd, qdd, start;
-  e.sample(0.0, start, qd, qdd);
+  control::JointVector bound = control::JointVector::Zero(n), g1, g0;
   const auto take = [&](const control::JointVector& at) {
     with.gravity(at, g1);
     without.gravity(at, g0);
     bound = bound.cwiseMax((g1 - g0).cwiseAbs());
   };
-  constexpr int kSamples = 400;
-  for (int k = 0; k < kSamples; ++k) {
-    e.sample(e.period_s * k / kSamples, q, qd, qdd);
-    take(q);
-    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
-  }
+  for_each_run_state(e, rest, take);
   for (Eigen::Index j = 0; j < n; ++j) bound[j] += friction_fraction * model.spec(j).effort_limit;
   return bound;
 }
@@ -100,8 +100,6 @@ double inertia_ratio_bound(const control::ChainModel& law_model, const control::
   control::ChainDynamics hat(law_model), low(lightest);
   const Eigen::Index n = law_model.dof();
   control::JointMatrix mh, ml;
-  control::JointVector q, qd, qdd, start;
-  e.sample(0.0, start, qd, qdd);
   double ratio = 0.0;
   const auto take = [&](const control::JointVector& at) {
     hat.mass_matrix(at, mh);
@@ -110,12 +108,7 @@ double inertia_ratio_bound(const control::ChainModel& law_model, const control::
                                                                         Eigen::MatrixXd(ml.topLeftCorner(n, n)), Eigen::EigenvaluesOnly);
     ratio = std::max(ratio, eig.eigenvalues().maxCoeff());
   };
-  constexpr int kSamples = 400;
-  for (int k = 0; k < kSamples; ++k) {
-    e.sample(e.period_s * k / kSamples, q, qd, qdd);
-    take(q);
-    take(rest + (start - rest) * (static_cast<double>(k) / kSamples));
-  }
+  for_each_run_state(e, rest, take);
   return ratio;
 }
 
