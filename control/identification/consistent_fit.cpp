@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,16 +64,17 @@ class Barrier {
 
   /// The barrier at π; +∞ outside the strict interior.
   double value(const Eigen::VectorXd& pi) const {
+    constexpr double kOutside = std::numeric_limits<double>::infinity();
     double v = 0.0;
     for (Eigen::Index i = 0; i < links_; ++i) {
       const Eigen::LLT<Eigen::Matrix4d> llt(pseudo_inertia(pi, i));
-      if (llt.info() != Eigen::Success) return INFINITY;
+      if (llt.info() != Eigen::Success) return kOutside;
       const Eigen::Vector4d d = Eigen::Matrix4d(llt.matrixL()).diagonal();
-      if (!(d.minCoeff() > 0.0)) return INFINITY;
+      if (!(d.minCoeff() > 0.0)) return kOutside;
       v -= 2.0 * d.array().log().sum();
     }
     for (Eigen::Index k : positive_) {
-      if (!(pi[k] > 0.0)) return INFINITY;
+      if (!(pi[k] > 0.0)) return kOutside;
       v -= std::log(pi[k]);
     }
     return v;
