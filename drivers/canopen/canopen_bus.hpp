@@ -50,7 +50,7 @@ class CanOpenBus final : public Bus {
 
   /// Clears latched bus-off / lost / stale / frame faults: the explicit reset command. The
   /// drives stay as they are (no re-enable). RT-safe (called from the cycle on a reset command).
-  void acknowledge_faults() noexcept { ack_requested_.store(true, std::memory_order_relaxed); }
+  void acknowledge_faults() noexcept override { ack_requested_.store(true, std::memory_order_relaxed); }
 
   const CanOpenAxisDiagnostics& diagnostics(std::size_t axis) const noexcept { return axes_[axis].diag; }
   /// What applies of the common block: TPDOs received and frames dropped (no frames to lose, no
