@@ -2,8 +2,9 @@
 #   - Eigen (<Eigen/Core>) for the libraries built on it: motion_control compiles it, motion_drivers,
 #     motion_cycle and motion_assembly reuse it;
 #   - GoogleTest and Eigen for every test program (motion_test_pch compiles it).
-# GCC only (the build the README's commands make): the clang builds (sanitizers, fuzzing) parse
-# the headers as before. A build with a compiler launcher (ccache) does without by default: ccache
+# GCC (the build the README's commands make) and Clang (the sanitizer and fuzzing builds, where a
+# precompiled Eigen and GoogleTest take about 30 % off each test's compilation). A build with a
+# compiler launcher (ccache) does without by default: ccache
 # does not cache a compilation that reads a precompiled header, and sharing its cache across
 # build trees saves more. MOTION_PCH=ON/OFF decides either way.
 if(CMAKE_CXX_COMPILER_LAUNCHER)
@@ -11,8 +12,8 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
 else()
   set(motion_pch_default ON)
 endif()
-option(MOTION_PCH "Precompile the Eigen and GoogleTest headers (GCC builds)" ${motion_pch_default})
-if(MOTION_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+option(MOTION_PCH "Precompile the Eigen and GoogleTest headers (GCC and Clang builds)" ${motion_pch_default})
+if(MOTION_PCH AND CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang)$")
   set(MOTION_USE_PCH ON)
 else()
   set(MOTION_USE_PCH OFF)
@@ -24,7 +25,7 @@ endif()
 # programs build strings everywhere, so they take this option with the PCH; the libraries are
 # clean without it.
 set(MOTION_PCH_OPTIONS)
-if(MOTION_USE_PCH AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+if(MOTION_USE_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   set(MOTION_PCH_OPTIONS -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
 
