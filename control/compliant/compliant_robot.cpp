@@ -9,11 +9,13 @@ CompliantRobot::CompliantRobot(const CompliantRobotParams& params, const Contact
   if (params.substeps < 1) throw std::invalid_argument("compliant robot: substeps must be >= 1");
   command_.setZero(3);
   force_.setZero(3);
-  reset(Vec3::Zero(), params.sensor.seed);
+  rest_.setZero(3);
+  reset(JointVector::Zero(3), params.sensor.seed);
 }
 
-void CompliantRobot::reset(const Vec3& q_m, std::uint64_t seed) noexcept {
-  JointVector q = q_m;
+void CompliantRobot::reset(const JointVector& q_m, std::uint64_t seed) noexcept {
+  const JointVector q = q_m.head<3>();
+  rest_ = q;
   plant_.reset(q, JointVector::Zero(3));
   rest_displacement_ = plant_.displacement();
   // The z motor carries its carriage and the tool.
@@ -28,6 +30,7 @@ RobotReading CompliantRobot::read() noexcept {
   const double quantum = params_.servo.encoder_resolution_m;
   const Vec3 q = (plant_.position().head<3>() / quantum).array().round().matrix() * quantum;
   r.arm_m = q + tcp_offset();
+  r.joints = q;
   const Vec6 s = plant_.displacement();
   r.displacement = sensor_.read(s);
   r.true_displacement = s - rest_displacement_;
@@ -38,8 +41,8 @@ RobotReading CompliantRobot::read() noexcept {
   return r;
 }
 
-void CompliantRobot::cycle(const Vec3& q_c) noexcept {
-  command_ = q_c;
+void CompliantRobot::cycle(const JointVector& q_c) noexcept {
+  command_ = q_c.head<3>();
   servo_.command(command_);
   const double h = servo_.servo_period_s() / params_.substeps;
   for (int tick = 0; tick < params_.servo.ticks_per_interface; ++tick) {

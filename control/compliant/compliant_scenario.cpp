@@ -77,14 +77,15 @@ Eigen::MatrixXd sample_path(const Vec3& start_m, const std::vector<PathLeg>& leg
   return out;
 }
 
-Eigen::MatrixXd sample_chirp(const Vec3& centre_m, double f0_hz, double f1_hz, double duration_s, double amplitude_m,
+Eigen::MatrixXd sample_chirp(const Eigen::VectorXd& centre_m, double f0_hz, double f1_hz, double duration_s, double amplitude_m,
                              double acceleration_m_s2, double period_s, double rest_s) {
   const long per_axis = std::lround(duration_s / period_s);
   const long rest = std::lround(rest_s / period_s);
-  const long total = rest + 3 * (per_axis + rest);
+  const int axes = static_cast<int>(centre_m.size());
+  const long total = rest + axes * (per_axis + rest);
   Eigen::MatrixXd out = centre_m.replicate(1, total);
   const double rate = std::log(f1_hz / f0_hz) / duration_s;
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < axes; ++axis) {
     const long first = rest + axis * (per_axis + rest);
     for (long k = 0; k < per_axis; ++k) {
       const double t = static_cast<double>(k) * period_s;
@@ -100,20 +101,15 @@ Eigen::MatrixXd sample_chirp(const Vec3& centre_m, double f0_hz, double f1_hz, d
   return out;
 }
 
-Eigen::MatrixXd back_and_forth_z(const CompliantScenario& s) {
-  const Vec3 p0 = start_tcp(s);
-  return sample_path(p0, {{p0 + Vec3(0.0, 0.0, 0.2), 0.4, 0.3}, {p0, 0.4, 0.0}}, 0.2, 0.8,
-                     s.robot.servo.interface_period_s);
+Eigen::MatrixXd back_and_forth_z(const Vec3& p0, double period_s) {
+  return sample_path(p0, {{p0 + Vec3(0.0, 0.0, 0.2), 0.4, 0.3}, {p0, 0.4, 0.0}}, 0.2, 0.8, period_s);
 }
 
-Eigen::MatrixXd back_and_forth_z_slow(const CompliantScenario& s) {
-  const Vec3 p0 = start_tcp(s);
-  return sample_path(p0, {{p0 + Vec3(0.0, 0.0, 0.12), 0.5, 0.25}, {p0, 0.5, 0.0}}, 0.2, 0.6,
-                     s.robot.servo.interface_period_s);
+Eigen::MatrixXd back_and_forth_z_slow(const Vec3& p0, double period_s) {
+  return sample_path(p0, {{p0 + Vec3(0.0, 0.0, 0.12), 0.5, 0.25}, {p0, 0.5, 0.0}}, 0.2, 0.6, period_s);
 }
 
-Eigen::MatrixXd axis_by_axis(const CompliantScenario& s) {
-  const Vec3 p0 = start_tcp(s);
+Eigen::MatrixXd axis_by_axis(const Vec3& p0, double period_s) {
   std::vector<PathLeg> legs;
   for (int axis = 0; axis < 3; ++axis) {
     Vec3 out = p0;
@@ -121,15 +117,26 @@ Eigen::MatrixXd axis_by_axis(const CompliantScenario& s) {
     legs.push_back({out, 0.45, 0.25});
     legs.push_back({p0, 0.45, 0.35});
   }
-  return sample_path(p0, legs, 0.2, 0.5, s.robot.servo.interface_period_s);
+  return sample_path(p0, legs, 0.2, 0.5, period_s);
 }
 
-Eigen::MatrixXd unseen_path(const CompliantScenario& s) {
-  const Vec3 p0 = start_tcp(s);
+Eigen::MatrixXd unseen_path(const Vec3& p0, double period_s) {
   return sample_path(p0,
                      {{p0 + Vec3(0.12, 0.0, 0.15), 0.45, 0.25}, {p0 + Vec3(0.12, -0.1, 0.05), 0.35, 0.3}, {p0, 0.5, 0.0}},
-                     0.2, 0.8, s.robot.servo.interface_period_s);
+                     0.2, 0.8, period_s);
 }
+
+Eigen::MatrixXd back_and_forth_z(const CompliantScenario& s) {
+  return back_and_forth_z(start_tcp(s), s.robot.servo.interface_period_s);
+}
+
+Eigen::MatrixXd back_and_forth_z_slow(const CompliantScenario& s) {
+  return back_and_forth_z_slow(start_tcp(s), s.robot.servo.interface_period_s);
+}
+
+Eigen::MatrixXd axis_by_axis(const CompliantScenario& s) { return axis_by_axis(start_tcp(s), s.robot.servo.interface_period_s); }
+
+Eigen::MatrixXd unseen_path(const CompliantScenario& s) { return unseen_path(start_tcp(s), s.robot.servo.interface_period_s); }
 
 Eigen::MatrixXd CellRun::measured_tcp() const {
   Eigen::MatrixXd out(3, static_cast<Eigen::Index>(readings.size()));
@@ -163,15 +170,22 @@ Eigen::MatrixXd CellRun::true_displacement() const {
   return out;
 }
 
-CellRun run_commands(CompliantRobot& robot, const Vec3& start_flange_m, const Eigen::MatrixXd& axis_commands_m,
+Eigen::MatrixXd CellRun::joints() const {
+  const Eigen::Index axes = readings.empty() ? 0 : readings.front().joints.size();
+  Eigen::MatrixXd out(axes, static_cast<Eigen::Index>(readings.size()));
+  for (std::size_t k = 0; k < readings.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = readings[k].joints;
+  return out;
+}
+
+CellRun run_commands(CompliantCell& robot, const JointVector& start, const Eigen::MatrixXd& axis_commands,
                      std::uint64_t seed) {
   CellRun run;
-  const Eigen::Index n = axis_commands_m.cols();
-  robot.reset(start_flange_m, seed);
+  const Eigen::Index n = axis_commands.cols();
+  robot.reset(start, seed);
   run.readings.reserve(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k) {
     run.readings.push_back(robot.read());
-    robot.cycle(axis_commands_m.col(k));
+    robot.cycle(axis_commands.col(k));
   }
   return run;
 }

@@ -39,25 +39,30 @@ Eigen::MatrixXd sample_path(const Vec3& start_m, const std::vector<PathLeg>& leg
 /// A logarithmic sine sweep from f0 to f1 on one axis after the other (each `duration_s` long,
 /// faded in and out over 10 % so each starts and ends at rest), amplitude min(amplitude_m,
 /// acceleration / (2πf)²): a chirp as the reference scheme identifies with, limited in acceleration so the
-/// high frequencies stay within the drives. 3×N, offsets from `centre_m`.
-Eigen::MatrixXd sample_chirp(const Vec3& centre_m, double f0_hz, double f1_hz, double duration_s, double amplitude_m,
+/// high frequencies stay within the drives. One row per entry of `centre_m`, offsets from it.
+Eigen::MatrixXd sample_chirp(const Eigen::VectorXd& centre_m, double f0_hz, double f1_hz, double duration_s, double amplitude_m,
                              double acceleration_m_s2, double period_s, double rest_s);
 
-/// The study's paths (TCP coordinates, base frame), all from the start pose's TCP:
+/// The study's paths (TCP coordinates, base frame), all from the TCP `p0` at rest, sampled at
+/// `period_s` (the scenario's forms: from its start pose's TCP at its interface period):
 /// the reference experiment's back-and-forth along z;
+Eigen::MatrixXd back_and_forth_z(const Vec3& p0, double period_s);
 Eigen::MatrixXd back_and_forth_z(const CompliantScenario& s);
 /// each axis in turn, back and forth (the reference experiment's test trajectory);
+Eigen::MatrixXd axis_by_axis(const Vec3& p0, double period_s);
 Eigen::MatrixXd axis_by_axis(const CompliantScenario& s);
 /// the back-and-forth along z, slower and shorter (a second speed for training);
+Eigen::MatrixXd back_and_forth_z_slow(const Vec3& p0, double period_s);
 Eigen::MatrixXd back_and_forth_z_slow(const CompliantScenario& s);
 /// and a path never trained on: a diagonal climb in x–z, a move in y and down, back home.
+Eigen::MatrixXd unseen_path(const Vec3& p0, double period_s);
 Eigen::MatrixXd unseen_path(const CompliantScenario& s);
 
 /// The start pose's TCP.
 Vec3 start_tcp(const CompliantScenario& s);
 
-/// One run of the cell: from rest with the flange at `start_flange_m`, the command sequence
-/// (axis positions, 3×N), every reading kept. The start is the cell's, not the command's: a
+/// One run of the cell: from rest with the axes at `start`, the command sequence (axis
+/// positions, one row per axis), every reading kept. The start is the cell's, not the command's: a
 /// learned command that moves its first sample asks for a step, as it would on the robot.
 struct CellRun {
   std::vector<RobotReading> readings;  ///< readings[k] before command k
@@ -71,9 +76,11 @@ struct CellRun {
   Eigen::MatrixXd displacement() const;
   /// The true displacement (6×N), for judging.
   Eigen::MatrixXd true_displacement() const;
+  /// The quantised encoders (axes×N), what the robot level regulates.
+  Eigen::MatrixXd joints() const;
 };
 
-CellRun run_commands(CompliantRobot& robot, const Vec3& start_flange_m, const Eigen::MatrixXd& axis_commands_m,
+CellRun run_commands(CompliantCell& robot, const JointVector& start, const Eigen::MatrixXd& axis_commands,
                      std::uint64_t seed);
 
 }  // namespace motion::control

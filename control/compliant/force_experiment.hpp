@@ -38,6 +38,13 @@ struct ForceExperimentResult {
 
 /// Runs it on the scenario's cell with a table. Set-up and simulation code.
 ForceExperimentResult run_force_experiment(const CompliantScenario& scenario, const ForceExperimentConfig& config);
+/// Runs it on any cell, reset at rest at its start above its table. Set-up and simulation code.
+ForceExperimentResult run_force_experiment(CompliantCell& robot, const ForceExperimentConfig& config);
+
+/// The table `gap_m` below a TCP at `tcp_m`, facing up: its damping `damping_ratio` of a tool of
+/// `tool_mass_kg` on its spring.
+ContactPlaneParams table_below(const Vec3& tcp_m, double gap_m, double stiffness_n_m, double damping_ratio,
+                               double friction, double tool_mass_kg);
 
 /// The approach speed at which the tool's impact on an object of stiffness k (believed) peaks
 /// at a fraction `fraction` of f_d: an undamped mass m arriving at v on a spring k peaks at

@@ -16,10 +16,10 @@ Multisine default_multisine(double period_s) {
   return ms;
 }
 
-Eigen::MatrixXd multisine_signal(const Multisine& ms, int axis, int periods, double period_s) {
+Eigen::MatrixXd multisine_signal(const Multisine& ms, int axis, int periods, double period_s, int axes) {
   const Eigen::Index per = std::lround(ms.record_s / period_s);
   const Eigen::Index n = per * (periods + 1);
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(3, n);
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(axes, n);
   const double count = static_cast<double>(ms.frequencies_hz.size());
   for (std::size_t i = 0; i < ms.frequencies_hz.size(); ++i) {
     const double f = ms.frequencies_hz[i];
@@ -36,8 +36,10 @@ std::vector<Eigen::MatrixXcd> measured_response(const Multisine& ms, const std::
                                                 double period_s) {
   using C = std::complex<double>;
   const Eigen::Index per = std::lround(ms.record_s / period_s);
-  std::vector<Eigen::MatrixXcd> g(ms.frequencies_hz.size(), Eigen::MatrixXcd::Zero(3, 3));
-  for (int axis = 0; axis < 3; ++axis) {
+  const int p = static_cast<int>(inputs.size());
+  const Eigen::Index m = outputs.empty() ? 0 : outputs.front().rows();
+  std::vector<Eigen::MatrixXcd> g(ms.frequencies_hz.size(), Eigen::MatrixXcd::Zero(m, p));
+  for (int axis = 0; axis < p; ++axis) {
     const Eigen::MatrixXd& u = inputs[static_cast<std::size_t>(axis)];
     const Eigen::MatrixXd& y = outputs[static_cast<std::size_t>(axis)];
     const Eigen::Index first = per;  // skip the transient period
@@ -45,11 +47,11 @@ std::vector<Eigen::MatrixXcd> measured_response(const Multisine& ms, const std::
     for (std::size_t i = 0; i < ms.frequencies_hz.size(); ++i) {
       const double w = 2.0 * M_PI * ms.frequencies_hz[i] * period_s;
       C ui = 0.0;
-      Eigen::Vector3cd yi = Eigen::Vector3cd::Zero();
+      Eigen::VectorXcd yi = Eigen::VectorXcd::Zero(m);
       for (Eigen::Index k = first; k < first + n; ++k) {
         const C e = std::exp(C(0.0, -w * static_cast<double>(k)));
         ui += (u(axis, k) - u(axis, 0)) * e;
-        for (int o = 0; o < 3; ++o) yi[o] += (y(o, k) - y(o, 0)) * e;
+        for (Eigen::Index o = 0; o < m; ++o) yi[o] += (y(o, k) - y(o, 0)) * e;
       }
       g[i].col(axis) = yi / ui;
     }
@@ -62,7 +64,7 @@ std::vector<double> relative_model_error(const ArxModel& model, const Multisine&
   std::vector<double> rho;
   for (std::size_t i = 0; i < ms.frequencies_hz.size(); ++i) {
     const Eigen::MatrixXcd model_g = model.frequency_response(ms.frequencies_hz[i], period_s);
-    const Eigen::MatrixXcd e = Eigen::MatrixXcd::Identity(3, 3) - model_g.inverse() * measured[i];
+    const Eigen::MatrixXcd e = Eigen::MatrixXcd::Identity(model_g.cols(), model_g.cols()) - model_g.inverse() * measured[i];
     rho.push_back(Eigen::JacobiSVD<Eigen::MatrixXcd>(e).singularValues()(0));
   }
   return rho;

@@ -21,11 +21,11 @@ struct Multisine {
 /// The study's default: every bin from 0.5 to 25 Hz, every 2 Hz from 26 Hz to 0.8 × Nyquist.
 Multisine default_multisine(double period_s);
 
-/// `periods` + 1 periods on one axis (the first is the transient, not analysed), 3×N offsets.
-Eigen::MatrixXd multisine_signal(const Multisine& ms, int axis, int periods, double period_s);
+/// `periods` + 1 periods on one axis (the first is the transient, not analysed), axes×N offsets.
+Eigen::MatrixXd multisine_signal(const Multisine& ms, int axis, int periods, double period_s, int axes = 3);
 
-/// The response (3×3 per frequency) from three runs, one per input axis: the DFT of the
-/// output over the analysed periods divided by the input's at each component.
+/// The response (m×p per frequency) from p runs, one per input axis (m the outputs' rows):
+/// the DFT of the output over the analysed periods divided by the input's at each component.
 std::vector<Eigen::MatrixXcd> measured_response(const Multisine& ms, const std::vector<Eigen::MatrixXd>& inputs,
                                                 const std::vector<Eigen::MatrixXd>& outputs, int periods,
                                                 double period_s);
