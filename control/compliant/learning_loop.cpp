@@ -35,7 +35,7 @@ std::vector<LearningStep> learn_command(const ArxModel& model, const Eigen::Matr
 
 FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eigen::MatrixXd>& desired, int past,
                                     int future, int iterations, const TestRun& run, const CorrectionOptions& options,
-                                    double max_condition, const QFilter& q) {
+                                    double max_condition, const QFilter& q, bool per_axis) {
   FilterLearning out;
   PreviewFilter filter = PreviewFilter::identity(model.inputs(), past, future);
   out.filter = filter;
@@ -58,7 +58,8 @@ FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eig
       out.steps.push_back(std::move(step));
       break;
     }
-    step.next = fit_preview_filter(records, past, future, max_condition);
+    step.next = per_axis ? fit_preview_filter_per_axis(records, past, future, max_condition)
+                         : fit_preview_filter(records, past, future, max_condition);
     const bool refused = !step.next.filter.has_value();
     if (!refused) filter = *step.next.filter;
     out.steps.push_back(std::move(step));

@@ -53,10 +53,12 @@ struct FilterLearning {
 /// tracked q_d without delay, and the filter (eq. 5: `past` = 0, `future` = n) is regressed
 /// anew from every trajectory's (q_d, q_c + Q Δ). `iterations` regressions after the identity
 /// filter's runs. Q (default: none) keeps each correction to the band where the model is
-/// right, as in learn_command(). Set-up code.
+/// right, as in learn_command(). `per_axis`: each regression is fit_preview_filter_per_axis()
+/// (diagonal gains). Set-up code.
 FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eigen::MatrixXd>& desired, int past,
                                     int future, int iterations, const TestRun& run, const CorrectionOptions& options,
-                                    double max_condition = kDefaultMaxCondition, const QFilter& q = QFilter{});
+                                    double max_condition = kDefaultMaxCondition, const QFilter& q = QFilter{},
+                                    bool per_axis = false);
 
 /// RMS over every entry of a matrix (0 for an empty one).
 double rms(const Eigen::MatrixXd& m);

@@ -1,6 +1,7 @@
 #include "control/compliant/model_fit.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace motion::control {
 
@@ -52,6 +53,34 @@ std::string ModelFit::describe() const { return motion::control::describe(status
 
 ModelFit fit_fir(const std::vector<IoRecord>& records, int nb, const Eigen::MatrixXd& selection, double max_condition) {
   return fit(records, -1, nb, selection, max_condition);
+}
+
+ModelFit fit_fir_per_axis(const std::vector<IoRecord>& records, int nb, double max_condition) {
+  ModelFit out;
+  out.max_condition = max_condition;
+  if (records.empty()) return out;
+  const Eigen::Index p = records.front().input.rows();
+  ArxModel model;
+  model.selection = Eigen::MatrixXd::Identity(p, p);
+  model.b.assign(static_cast<std::size_t>(std::max(nb, 0)), Eigen::MatrixXd::Zero(p, p));
+  double residual_squares = 0.0;
+  for (Eigen::Index a = 0; a < p; ++a) {
+    std::vector<IoRecord> own;
+    for (const IoRecord& r : records) {
+      if (r.input.rows() != p || r.output.rows() != p) return out;
+      own.push_back({r.input.row(a), r.output.row(a)});
+    }
+    const ModelFit f = fit_fir(own, nb, Eigen::MatrixXd::Identity(1, 1), max_condition);
+    out.condition_number = std::max(out.condition_number, f.condition_number);
+    out.equations += f.equations;
+    out.status = f.status;
+    if (!f.model) return out;
+    for (int i = 0; i < nb; ++i) model.b[static_cast<std::size_t>(i)](a, a) = f.model->b[static_cast<std::size_t>(i)](0, 0);
+    residual_squares += f.rms_residual * f.rms_residual;
+  }
+  out.rms_residual = std::sqrt(residual_squares / static_cast<double>(p));
+  out.model = std::move(model);
+  return out;
 }
 
 ModelFit fit_iir(const std::vector<IoRecord>& records, int na, int nb, const Eigen::MatrixXd& selection,

@@ -34,6 +34,11 @@ struct ModelFit {
 ModelFit fit_fir(const std::vector<IoRecord>& records, int nb, const Eigen::MatrixXd& selection,
                  double max_condition = kDefaultMaxCondition);
 
+/// fit_fir() of each axis on its own (1×1 models from row i of the inputs to row i of the
+/// outputs, p = m), as one model with diagonal B_i: the decoupled model a joint's own servo
+/// loop has. Refused when any axis's fit is; the condition number is the worst axis's.
+ModelFit fit_fir_per_axis(const std::vector<IoRecord>& records, int nb, double max_condition = kDefaultMaxCondition);
+
 /// The end-effector level's IIR model (eq. 6 with A_0 … A_na, matrix coefficients): least
 /// squares on u(k−i) − u(k) (i = 1 … n_b) and y(k−i) − S u(k) (i = 0 … n_a). Same refusal.
 ModelFit fit_iir(const std::vector<IoRecord>& records, int na, int nb, const Eigen::MatrixXd& selection,

@@ -51,6 +51,32 @@ void PreviewFilter::apply_window(const Eigen::Ref<const Eigen::MatrixXd>& window
 
 std::string FilterFit::describe() const { return motion::control::describe(status, condition_number, max_condition); }
 
+FilterFit fit_preview_filter_per_axis(const std::vector<FilterRecord>& records, int past, int future,
+                                      double max_condition) {
+  FilterFit out;
+  out.max_condition = max_condition;
+  if (records.empty()) return out;
+  const Eigen::Index p = records.front().desired.rows();
+  PreviewFilter f = PreviewFilter::identity(p, past, future);
+  double residual_squares = 0.0;
+  for (Eigen::Index a = 0; a < p; ++a) {
+    std::vector<FilterRecord> own;
+    for (const FilterRecord& r : records) {
+      if (r.desired.rows() != p || r.command.rows() != p) return out;
+      own.push_back({r.desired.row(a), r.command.row(a)});
+    }
+    const FilterFit fa = fit_preview_filter(own, past, future, max_condition);
+    out.condition_number = std::max(out.condition_number, fa.condition_number);
+    out.status = fa.status;
+    if (!fa.filter) return out;
+    for (std::size_t s = 0; s < f.gain.size(); ++s) f.gain[s](a, a) = fa.filter->gain[s](0, 0);
+    residual_squares += fa.rms_residual * fa.rms_residual;
+  }
+  out.rms_residual = std::sqrt(residual_squares / static_cast<double>(p));
+  out.filter = std::move(f);
+  return out;
+}
+
 FilterFit fit_preview_filter(const std::vector<FilterRecord>& records, int past, int future, double max_condition) {
   FilterFit out;
   out.max_condition = max_condition;

@@ -57,4 +57,9 @@ struct FilterFit {
 FilterFit fit_preview_filter(const std::vector<FilterRecord>& records, int past, int future,
                              double max_condition = kDefaultMaxCondition);
 
+/// fit_preview_filter() of each axis on its own: diagonal K_i, every axis's command from its
+/// own desired trajectory. Refused when any axis's fit is (the worst condition number).
+FilterFit fit_preview_filter_per_axis(const std::vector<FilterRecord>& records, int past, int future,
+                                      double max_condition = kDefaultMaxCondition);
+
 }  // namespace motion::control

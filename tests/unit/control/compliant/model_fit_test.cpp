@@ -134,6 +134,39 @@ TEST(PreviewFilter, IsRecoveredExactlyAndAppliesTheSameSampleByWindow) {
   }
 }
 
+TEST(ModelFit, PerAxisFirRecoversEachAxisOwnResponse) {
+  // Six decoupled axes, each its own FIR: the per-axis fit recovers every tap exactly.
+  const int nb = 12;
+  ArxModel truth;
+  truth.selection = Eigen::MatrixXd::Identity(6, 6);
+  for (int i = 1; i <= nb; ++i) {
+    Eigen::VectorXd d(6);
+    for (int a = 0; a < 6; ++a) d[a] = (0.2 + 0.1 * a) * std::exp(-0.3 * i * (1.0 + 0.2 * a));
+    truth.b.push_back(d.asDiagonal());
+  }
+  const Eigen::MatrixXd u = white(6, 1200, 21);
+  const ModelFit fit = fit_fir_per_axis({{u, truth.simulate(u)}}, nb);
+  ASSERT_EQ(fit.status, FitStatus::kOk) << fit.describe();
+  EXPECT_LT(max_difference(fit.model->b, truth.b), 1e-10);
+  // A constant axis gives its own fit nothing to go on: the whole fit is refused.
+  Eigen::MatrixXd still = u;
+  still.row(4).setConstant(0.1);
+  EXPECT_FALSE(fit_fir_per_axis({{still, truth.simulate(still)}}, nb).model.has_value());
+}
+
+TEST(PreviewFilter, PerAxisFitRecoversDiagonalGains) {
+  PreviewFilter truth = PreviewFilter::identity(6, 0, 10);
+  for (std::size_t s = 0; s < truth.gain.size(); ++s) {
+    Eigen::VectorXd d(6);
+    for (int a = 0; a < 6; ++a) d[a] = (0.05 + 0.02 * a) / (1.0 + static_cast<double>(s));
+    truth.gain[s] = d.asDiagonal();
+  }
+  const Eigen::MatrixXd desired = white(6, 800, 23);
+  const FilterFit fit = fit_preview_filter_per_axis({{desired, truth.apply(desired)}}, 0, 10);
+  ASSERT_EQ(fit.status, FitStatus::kOk) << fit.describe();
+  EXPECT_LT(max_difference(fit.filter->gain, truth.gain), 1e-10);
+}
+
 TEST(PreviewFilter, ARampAloneCannotDetermineItsTaps) {
   // On a constant-velocity ramp every difference x(k+i) − x(k) is i times the same vector.
   Eigen::MatrixXd ramp(3, 500);
