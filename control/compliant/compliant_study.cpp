@@ -5,10 +5,12 @@
 #include <cstdarg>
 #include <cstdio>
 #include <functional>
+#include <memory>
 
 #include "control/compliant/learning_loop.hpp"
 #include "control/compliant/model_fit.hpp"
 #include "control/compliant/model_validation.hpp"
+#include "control/compliant/study_carrier.hpp"
 
 namespace motion::control {
 
@@ -23,7 +25,7 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
   return buf;
 }
 
-Eigen::MatrixXd shifted(const Eigen::MatrixXd& x, const Vec3& by) { return x.colwise() + by; }
+Eigen::MatrixXd shifted(const Eigen::MatrixXd& x, const Eigen::VectorXd& by) { return x.colwise() + by; }
 
 PathTrace trace_of(const CellRun& run, const Eigen::MatrixXd& target, double period_s) {
   PathTrace t;
@@ -49,23 +51,18 @@ double rms_norm(const Eigen::MatrixXd& error) {
 double max_norm(const Eigen::MatrixXd& error) { return error.cols() == 0 ? 0.0 : error.colwise().norm().maxCoeff(); }
 
 StudyResult run_compliant_study(const StudyOptions& opt) {
-  StudyResult res;
   CompliantScenario sc = default_scenario();
   sc.robot.servo.command_filter_s = opt.interface_filter_s;
   CompliantRobot robot(sc.robot);
-  const double period = robot.period_s();
   const Vec3 offset = sc.robot.mount.tcp_m;
-  const Vec3 q0 = sc.start_flange_m;
-  std::uint64_t seed = opt.seed * 7919;
-  auto run = [&](const Eigen::MatrixXd& axis_commands) { return run_commands(robot, q0, axis_commands, seed++); };
-  auto add = [&](const std::string& experiment, int iteration, const std::string& metric, double value) {
-    res.rows.push_back({experiment, iteration, metric, value});
-  };
-
+  StudyCarrier c;
+  c.robot = &robot;
+  c.q0 = sc.start_flange_m;
+  c.tcp0 = start_tcp(sc);
   {
     const CompliantMountParams& m = sc.robot.mount;
     const ServoParams& v = sc.robot.servo;
-    res.notes.push_back(format(
+    c.description = format(
         "cell: Cartesian gantry (%.0f/%.0f/%.0f kg), servo P(%.0f 1/s)-PI at %.0f Hz behind a %.0f Hz interface, %d cycles "
         "of delay; %.1f kg tool on a 6-D mount (%.3g N/m, %.3g N m/rad, %.1f %% damping), CoM (%.0f, %.0f, %.0f) mm from "
         "the compliance centre; sensor noise %.3g um / %.3g urad",
@@ -73,16 +70,49 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
         v.position_gain_1_s, v.ticks_per_interface / v.interface_period_s, 1.0 / v.interface_period_s, v.delay_cycles,
         m.tool_mass_kg, m.stiffness_n_m.z(), m.rotational_stiffness_nm_rad.y(),
         100.0 * m.damping_n_s_m.z() / (2.0 * std::sqrt(m.stiffness_n_m.z() * m.tool_mass_kg)), 1e3 * m.com_m.x(),
-        1e3 * m.com_m.y(), 1e3 * m.com_m.z(), 1e6 * sc.robot.sensor.noise_m, 1e6 * sc.robot.sensor.noise_rad));
+        1e3 * m.com_m.y(), 1e3 * m.com_m.z(), 1e6 * sc.robot.sensor.noise_m, 1e6 * sc.robot.sensor.noise_rad);
   }
+  c.robot_name = kCompliantGantryRobot;
+  c.axis_names = {"x", "y", "z"};
+  c.mount = sc.robot.mount;
+  c.sensor = sc.robot.sensor;
+  c.encoder_resolution = sc.robot.servo.encoder_resolution_m;
+  c.table_stiffness_n_m = sc.table_stiffness_n_m;
+  // The axes are the flange's position: the virtual TCP less the tool's offset.
+  c.axes_for = [offset](const Eigen::MatrixXd& x) { return shifted(x, -offset); };
+  c.axis_response = [offset](const CellRun& r) { return shifted(r.arm(), -offset); };
+  c.quiet_cell = [&]() -> std::unique_ptr<CompliantCell> {
+    CompliantRobotParams quiet_params = sc.robot;
+    quiet_params.sensor.noise_m = 0.0;
+    quiet_params.sensor.noise_rad = 0.0;
+    auto quiet = std::make_unique<CompliantRobot>(quiet_params);
+    quiet->sensor().tare(robot.sensor().tare_offset());
+    return quiet;
+  };
+  c.press = [&](const ForceExperimentConfig& fc) { return run_force_experiment(sc, fc); };
+  return run_study(c, opt);
+}
+
+StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
+  StudyResult res;
+  CompliantCell& robot = *carrier.robot;
+  const double period = robot.period_s();
+  const JointVector& q0 = carrier.q0;
+  const Eigen::Index axes = q0.size();
+  std::uint64_t seed = opt.seed * 7919;
+  auto run = [&](const Eigen::MatrixXd& axis_commands) { return run_commands(robot, q0, axis_commands, seed++); };
+  auto add = [&](const std::string& experiment, int iteration, const std::string& metric, double value) {
+    res.rows.push_back({experiment, iteration, metric, value});
+  };
+  res.notes.push_back(carrier.description);
 
   // Tare at rest in free space: the mean reading carries the tool's weight.
-  robot.sensor().tare(run(q0.replicate(1, 100)).displacement().rowwise().mean());
+  robot.tare(run(q0.replicate(1, 100)).displacement().rowwise().mean());
 
   // The tool's inertia from a slow run, each axis in turn (quasi-static: the moves' spectra lie
   // far below the mount's modes).
   {
-    const Vec3 p0 = start_tcp(sc);
+    const Vec3 p0 = carrier.tcp0;
     std::vector<PathLeg> legs;
     for (int axis = 0; axis < 3; ++axis) {
       Vec3 out = p0;
@@ -90,38 +120,43 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
       legs.push_back({out, 0.8, 0.2});
       legs.push_back({p0, 0.8, 0.2});
     }
-    const CellRun slow = run(shifted(sample_path(p0, legs, 0.2, 0.4, period), -offset));
+    const CellRun slow = run(carrier.axes_for(sample_path(p0, legs, 0.2, 0.4, period)));
     const ToolInertiaFit fit = fit_tool_inertia(slow.arm(), slow.displacement(), period, 5);
     res.notes.push_back("tool inertia (s_a on [1, acceleration], slow axis-by-axis run): " + fit.describe());
     if (!fit.inertia) return res;
     res.feedforward.tool = *fit.inertia;
-    const double cz = 1.0 / sc.robot.mount.stiffness_n_m.z();
+    const double cz = 1.0 / carrier.mount.stiffness_n_m.z();
     res.notes.push_back(format("  tool mass from the z column: %.3f kg (plant %.3f kg); quasi-static residual %.2g mm",
-                               fit.inertia->mass_along_z(cz * (1.0 + opt.calibration_error)), sc.robot.mount.tool_mass_kg,
+                               fit.inertia->mass_along_z(cz * (1.0 + opt.calibration_error)), carrier.mount.tool_mass_kg,
                                1e3 * fit.rms_residual));
   }
 
   // Robot level: the servo's FIR model from a chirp on the commands.
   const Eigen::MatrixXd chirp_q = sample_chirp(q0, 0.2, 40.0, 4.0, 2e-3, 4.0, period, 0.3);
-  const ModelFit fir = fit_fir({{chirp_q, shifted(run(chirp_q).arm(), -offset)}}, opt.robot_fir_order, Eigen::Matrix3d::Identity());
+  const std::vector<IoRecord> chirp_record = {{chirp_q, carrier.axis_response(run(chirp_q))}};
+  const ModelFit fir = carrier.robot_level_per_axis
+                           ? fit_fir_per_axis(chirp_record, opt.robot_fir_order)
+                           : fit_fir(chirp_record, opt.robot_fir_order, Eigen::MatrixXd::Identity(axes, axes));
   res.notes.push_back(format("robot level FIR (n_b = %d) from a 0.2-40 Hz chirp: ", opt.robot_fir_order) + fir.describe() +
                       format(", one-step residual %.3g um", 1e6 * fir.rms_residual));
   if (!fir.model) return res;
 
   // The robot level's preview filter, learned on the test trajectory and the chirp.
   CorrectionOptions robot_correction;
-  const double encoder_sigma = sc.robot.servo.encoder_resolution_m / std::sqrt(12.0);
+  const double encoder_sigma = carrier.encoder_resolution / std::sqrt(12.0);
   robot_correction.prior_information = std::pow(encoder_sigma / opt.prior_sigma_m, 2);
-  const std::vector<Eigen::MatrixXd> robot_training = {shifted(axis_by_axis(sc), -offset), chirp_q};
-  const TestRun robot_run = [&](const Eigen::MatrixXd& command) { return shifted(run(command).arm(), -offset); };
+  const std::vector<Eigen::MatrixXd> robot_training = {carrier.axes_for(axis_by_axis(carrier.tcp0, period)), chirp_q};
+  const TestRun robot_run = [&](const Eigen::MatrixXd& command) { return carrier.axis_response(run(command)); };
   // Where the FIR model can be trusted, measured as for the end-effector level below: its
   // response against a multisine on the commands, and the robot level's Q from it.
-  const Multisine ms = default_multisine(period);
+  Multisine ms = default_multisine(period);
+  ms.amplitude_m *= carrier.multisine_scale;
+  ms.acceleration_m_s2 *= carrier.multisine_scale;
   QFilter robot_q{0.0, period};
   {
     std::vector<Eigen::MatrixXd> in, out;
-    for (int axis = 0; axis < 3; ++axis) {
-      in.push_back(shifted(multisine_signal(ms, axis, 2, period), q0));
+    for (int axis = 0; axis < static_cast<int>(axes); ++axis) {
+      in.push_back(shifted(multisine_signal(ms, axis, 2, period, static_cast<int>(axes)), q0));
       out.push_back(robot_run(in.back()));
     }
     const std::vector<double> rho = relative_model_error(*fir.model, ms, measured_response(ms, in, out, 2, period), period);
@@ -142,7 +177,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   }
   const FilterLearning robot_level = learn_preview_filter(*fir.model, robot_training, 0, opt.robot_filter_future,
                                                           opt.robot_iterations, robot_run, robot_correction,
-                                                          kDefaultMaxCondition, robot_q);
+                                                          kDefaultMaxCondition, robot_q, carrier.robot_level_per_axis);
   for (std::size_t j = 0; j < robot_level.steps.size(); ++j) {
     add("robot_level", static_cast<int>(j), "rms_error_mm", 1e3 * robot_level.steps[j].error_rms[0]);
     add("robot_level", static_cast<int>(j), "chirp_rms_error_mm", 1e3 * robot_level.steps[j].error_rms[1]);
@@ -159,9 +194,9 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
 
   // End-effector level: the IIR model from a chirp of x_d through the robot level.
   CorrectionOptions tool_correction;
-  tool_correction.prior_information = std::pow(sc.robot.sensor.noise_m / opt.prior_sigma_m, 2);
-  auto tool_command = [&](const Eigen::MatrixXd& x_d) { return kr.apply(shifted(x_d, -offset)); };
-  const Eigen::MatrixXd chirp_x = sample_chirp(start_tcp(sc), 0.3, 30.0, 5.0, 3e-3, 4.0, period, 0.3);
+  tool_correction.prior_information = std::pow(carrier.sensor.noise_m / opt.prior_sigma_m, 2);
+  auto tool_command = [&](const Eigen::MatrixXd& x_d) { return kr.apply(carrier.axes_for(x_d)); };
+  const Eigen::MatrixXd chirp_x = sample_chirp(carrier.tcp0, 0.3, 30.0, 5.0, 3e-3, 4.0, period, 0.3);
   const ModelFit iir = fit_iir({{chirp_x, run(tool_command(chirp_x)).measured_tcp()}}, opt.tool_order, opt.tool_order,
                                Eigen::Matrix3d::Identity());
   res.notes.push_back(format("end-effector IIR (n_a = n_b = %d) from a 0.3-30 Hz chirp: ", opt.tool_order) +
@@ -172,7 +207,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   // levels, and the learning loop's Q from it (every measured frequency contracts by 1/2).
   std::vector<Eigen::MatrixXd> ms_in, ms_out;
   for (int axis = 0; axis < 3; ++axis) {
-    ms_in.push_back(shifted(multisine_signal(ms, axis, 2, period), start_tcp(sc)));
+    ms_in.push_back(shifted(multisine_signal(ms, axis, 2, period), carrier.tcp0));
     ms_out.push_back(run(tool_command(ms_in.back())).measured_tcp());
   }
   const std::vector<double> rho = relative_model_error(*iir.model, ms, measured_response(ms, ms_in, ms_out, 2, period), period);
@@ -193,7 +228,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   }
 
   // Free motion: iterate on the back-and-forth path, judged by the true TCP.
-  const Eigen::MatrixXd xt = back_and_forth_z(sc);
+  const Eigen::MatrixXd xt = back_and_forth_z(carrier.tcp0, period);
   std::vector<CellRun> runs;
   const TestRun tool_run = [&](const Eigen::MatrixXd& x_d) {
     runs.push_back(run(tool_command(x_d)));
@@ -237,15 +272,11 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
     runs.clear();
     learn_command(*iir.model, xt, xt, opt.tool_iterations, tool_run, tool_correction, QFilter{0.5 * tilt_hz, period});
     judge("free_motion_q_below_tilt", runs.back(), true);
-    CompliantRobotParams quiet_params = sc.robot;
-    quiet_params.sensor.noise_m = 0.0;
-    quiet_params.sensor.noise_rad = 0.0;
-    CompliantRobot quiet(quiet_params);
-    quiet.sensor().tare(robot.sensor().tare_offset());
+    const std::unique_ptr<CompliantCell> quiet = carrier.quiet_cell();
     CellRun quiet_run;
     int quiet_iteration = 0;
     const TestRun quiet_test = [&](const Eigen::MatrixXd& x_d) {
-      quiet_run = run_commands(quiet, q0, tool_command(x_d), seed++);
+      quiet_run = run_commands(*quiet, q0, tool_command(x_d), seed++);
       add("free_motion_noise_free", quiet_iteration++, "rms_error_mm", 1e3 * rms_norm(quiet_run.true_tcp() - xt));
       return quiet_run.measured_tcp();
     };
@@ -255,7 +286,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
 
   // Step 3: the filter of eq. 10 regressed from the optimised runs.
   std::vector<FilterRecord> training = {{xt, steps.back().command}};
-  for (const Eigen::MatrixXd& path : {axis_by_axis(sc), back_and_forth_z_slow(sc)}) {
+  for (const Eigen::MatrixXd& path : {axis_by_axis(carrier.tcp0, period), back_and_forth_z_slow(carrier.tcp0, period)}) {
     runs.clear();
     const auto s = learn_command(*iir.model, path, path, opt.training_iterations, tool_run, tool_correction, q);
     training.push_back({path, s.back().command});
@@ -267,7 +298,7 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   if (!ke.filter) return res;
   res.feedforward.end_effector = *ke.filter;
 
-  const Eigen::MatrixXd xu = unseen_path(sc);
+  const Eigen::MatrixXd xu = unseen_path(carrier.tcp0, period);
   const CellRun u0 = run(tool_command(xu));
   const CellRun u1 = run(tool_command(ke.filter->apply(xu)));
   add("unseen", 0, "rms_error_mm", 1e3 * rms_norm(u0.true_tcp() - xu));
@@ -281,38 +312,38 @@ StudyResult run_compliant_study(const StudyOptions& opt) {
   ForceExperimentConfig fc;
   fc.seed = seed++;
   fc.law.period_s = period;
-  fc.law.sensor_compliance_m_n = sc.robot.mount.stiffness_n_m.cwiseInverse() * (1.0 + opt.calibration_error);
-  fc.law.environment_compliance_m_n = Vec3::Constant(opt.environment_belief / sc.table_stiffness_n_m);
+  fc.law.sensor_compliance_m_n = carrier.mount.stiffness_n_m.cwiseInverse() * (1.0 + opt.calibration_error);
+  fc.law.environment_compliance_m_n = Vec3::Constant(opt.environment_belief / carrier.table_stiffness_n_m);
   fc.law.tool = res.feedforward.tool;
   const double mass = res.feedforward.tool.mass_along_z(fc.law.sensor_compliance_m_n.z());
   fc.law.max_speed_m_s = approach_speed(fc.desired_force_n, 0.2, 1.0 / fc.law.environment_compliance_m_n.z(), mass);
   res.notes.push_back(format("force law: approach %.2f mm/s (impact <= 20 %% of f_d on the believed object), f_d = %.0f N",
                              1e3 * fc.law.max_speed_m_s, fc.desired_force_n));
-  const ForceExperimentResult force = run_force_experiment(sc, fc);
+  const ForceExperimentResult force = carrier.press(fc);
   add("force_control", 0, "settling_error_pct", force.settling_error_pct);
   add("force_control", 0, "overshoot_pct", force.overshoot_pct);
   if (opt.record) res.force_trace = force.trace;
   ForceExperimentConfig printed = fc;
   printed.law.form = ContactDisplacement::kSensor;
-  const ForceExperimentResult literal = run_force_experiment(sc, printed);
+  const ForceExperimentResult literal = carrier.press(printed);
   add("force_control_eq2_as_printed", 0, "settling_error_pct", literal.settling_error_pct);
   add("force_control_eq2_as_printed", 0, "overshoot_pct", literal.overshoot_pct);
   // Where each form settles, from the compliances alone (control/compliant/pose_force_law.hpp):
   // the contact-scaled form at f̂ = f_d, i.e. f = Ĉ_s / C_s f_d; the printed form at
   // ŝ_ac = Ĉ_t f_d, i.e. f = Ĉ_t / C_s f_d. The sensor's quantum and noise on the contact
   // displacement C_s f_d bound what the runs may differ from that by.
-  const double true_cz = 1.0 / sc.robot.mount.stiffness_n_m.z();
+  const double true_cz = 1.0 / carrier.mount.stiffness_n_m.z();
   const double believed_cz = fc.law.sensor_compliance_m_n.z();
   const double believed_ct = believed_cz + fc.law.environment_compliance_m_n.z();
   const double predicted_total_pct = 100.0 * std::abs(believed_cz / true_cz - 1.0);
   const double predicted_printed_pct = 100.0 * std::abs(believed_ct / true_cz - 1.0);
   const double resolution_pct =
-      100.0 * (sc.robot.sensor.resolution_m + sc.robot.sensor.noise_m) / (true_cz * fc.desired_force_n);
+      100.0 * (carrier.sensor.resolution_m + carrier.sensor.noise_m) / (true_cz * fc.desired_force_n);
   add("force_control", 0, "predicted_settling_error_pct", predicted_total_pct);
   add("force_control_eq2_as_printed", 0, "predicted_settling_error_pct", predicted_printed_pct);
 
-  res.feedforward.robot = kCompliantGantryRobot;
-  res.feedforward.axes = {"x", "y", "z"};
+  res.feedforward.robot = carrier.robot_name;
+  res.feedforward.axes = carrier.axis_names;
   res.feedforward.period_ns = std::llround(period * 1e9);
   res.feedforward.sensor_compliance_m_n = fc.law.sensor_compliance_m_n;
 

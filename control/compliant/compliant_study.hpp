@@ -70,6 +70,13 @@ struct StudyResult {
 
 StudyResult run_compliant_study(const StudyOptions& options);
 
+class ChainModel;
+/// The same study with the 6-axis chain `arm` (config/robots/ur5.urdf) as the sensor's carrier
+/// (control/compliant/compliant_chain_scenario.hpp): the robot level on the joints, the
+/// end-effector level on the TCP through the chain's kinematics. Its feedforward is for
+/// kCompliantChainRobot.
+StudyResult run_compliant_chain_study(const StudyOptions& options, const ChainModel& arm);
+
 /// RMS and maximum of the Euclidean norm of each column (the TCP's distance from its target).
 double rms_norm(const Eigen::MatrixXd& error);
 double max_norm(const Eigen::MatrixXd& error);

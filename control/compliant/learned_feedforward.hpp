@@ -11,6 +11,8 @@ namespace motion::control {
 
 /// The robot name the study learns for and a daemon's compliant-gantry bus expects.
 inline constexpr const char* kCompliantGantryRobot = "gantry_xyz";
+/// The robot name the study on the 6-axis chain learns for (no daemon bus carries it yet).
+inline constexpr const char* kCompliantChainRobot = "ur5_compliant";
 
 /// What the compliant-sensor study learns for one robot at one command period, and what a
 /// group applies: the robot level's preview filter (q_d → q_c, eq. 5), the end-effector level's

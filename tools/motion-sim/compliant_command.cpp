@@ -12,6 +12,7 @@
 
 #include "control/compliant/compliant_study.hpp"
 #include "control/io/feedforward_file.hpp"
+#include "control/io/urdf_loader.hpp"
 
 namespace {
 
@@ -19,6 +20,8 @@ using motion::control::PathTrace;
 using motion::control::StudyResult;
 
 struct CompliantOptions {
+  std::string carrier = "gantry";
+  std::string robots = MOTION_ROBOTS_DIR;
   std::string format = "tsv";
   std::string plot_dir;
   std::string save;
@@ -68,8 +71,8 @@ void plot_path(const std::filesystem::path& dir, const std::string& stem, const 
   run_gnuplot(script);
 }
 
-void plot_force(const std::filesystem::path& dir, const StudyResult& r, double desired_n) {
-  const std::filesystem::path data = dir / "compliant_force.dat";
+void plot_force(const std::filesystem::path& dir, const std::string& prefix, const StudyResult& r, double desired_n) {
+  const std::filesystem::path data = dir / (prefix + "_force.dat");
   {
     std::ofstream out(data);
     out << "# t_s force_n sensed_n arm_z_mm command_z_mm\n" << std::setprecision(7);
@@ -78,10 +81,10 @@ void plot_force(const std::filesystem::path& dir, const StudyResult& r, double d
           << '\n';
     }
   }
-  const std::filesystem::path script = dir / "compliant_force.gp";
+  const std::filesystem::path script = dir / (prefix + "_force.gp");
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 1000,500 noenhanced\n"
-     << "set output '" << (dir / "compliant_force.png").string() << "'\n"
+     << "set output '" << (dir / (prefix + "_force.png")).string() << "'\n"
      << "set title 'pose-based force control on the table (f_d = " << desired_n << " N)'\n"
      << "set grid\nset xlabel 't (s)'\nset ylabel 'force on the tool, z (N)'\n"
      << "plot '" << data.string() << "' u 1:2 w l lw 2 t 'contact force (true)', '' u 1:3 w l t 'sensed', " << desired_n
@@ -97,13 +100,17 @@ int run(const CompliantOptions& opt) {
   so.interface_filter_s = 1e-3 * opt.interface_filter_ms;
   so.tool_order = opt.tool_order;
   so.record = !opt.plot_dir.empty();
-  const StudyResult r = motion::control::run_compliant_study(so);
+  const bool chain = opt.carrier == "chain";
+  const StudyResult r = chain ? motion::control::run_compliant_chain_study(so, motion::control::load_urdf(opt.robots + "/ur5.urdf"))
+                              : motion::control::run_compliant_study(so);
 
   const bool md = opt.format == "md";
   const std::string c = md ? "" : "# ";
   const std::string br = md ? "  \n" : "\n";
   std::ostream& out = std::cout;
-  out << c << "motion-sim compliant: force control through a compliant sensor and the adaptive feedforward" << br
+  out << c << "motion-sim compliant: force control through a compliant sensor and the adaptive feedforward" << br;
+  if (chain) out << c << "carrier: the 6-axis chain (" << opt.robots << "/ur5.urdf)" << br;
+  out
       << c << "interface low-pass: " << (opt.interface_filter_ms > 0.0 ? number(opt.interface_filter_ms) + " ms" : "none")
       << br
       << c << "end-effector IIR order n_a = n_b = " << opt.tool_order << br
@@ -133,13 +140,14 @@ int run(const CompliantOptions& opt) {
   if (!opt.plot_dir.empty() && r.complete) {
     const std::filesystem::path dir(opt.plot_dir);
     std::filesystem::create_directories(dir);
-    plot_path(dir, "compliant_fig5_before", "back-and-forth along z without end-effector feedforward (iteration 0)",
+    const std::string prefix = chain ? "compliant_chain" : "compliant";
+    plot_path(dir, prefix + "_fig5_before", "back-and-forth along z without end-effector feedforward (iteration 0)",
               r.before);
-    plot_path(dir, "compliant_fig6_after",
+    plot_path(dir, prefix + "_fig6_after",
               "back-and-forth along z after " + std::to_string(opt.iterations) + " iterations", r.after);
-    plot_path(dir, "compliant_unseen_before", "unseen path without end-effector feedforward", r.unseen_before);
-    plot_path(dir, "compliant_unseen_after", "unseen path with the regressed filter (eq. 10)", r.unseen_after);
-    plot_force(dir, r, 40.0);
+    plot_path(dir, prefix + "_unseen_before", "unseen path without end-effector feedforward", r.unseen_before);
+    plot_path(dir, prefix + "_unseen_after", "unseen path with the regressed filter (eq. 10)", r.unseen_after);
+    plot_force(dir, prefix, r, 40.0);
   }
   if (!opt.save.empty()) {
     if (!r.complete) throw std::runtime_error("nothing learned to save: the study stopped at a refused fit");
@@ -154,6 +162,10 @@ int run(const CompliantOptions& opt) {
 void add_compliant_command(CLI::App& app) {
   auto opt = std::make_shared<CompliantOptions>();
   CLI::App* sub = app.add_subcommand("compliant", "Force control via pose and the adaptive FIR/IIR feedforward (compliant sensor)");
+  sub->add_option("--carrier", opt->carrier, "What carries the sensor: the Cartesian gantry or the 6-axis chain (UR5)")
+      ->check(CLI::IsMember({"gantry", "chain"}))
+      ->capture_default_str();
+  sub->add_option("--robots", opt->robots, "Folder with ur5.urdf (the chain carrier's arm)")->capture_default_str();
   sub->add_option("--format", opt->format, "tsv or md")->check(CLI::IsMember({"tsv", "md"}))->capture_default_str();
   sub->add_option("--plot", opt->plot_dir, "Write displacement/error PNGs before and after adaptation (gnuplot) here");
   sub->add_option("--save", opt->save, "Write the learned feedforward (YAML) for a group to load");
