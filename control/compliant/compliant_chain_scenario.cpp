@@ -13,11 +13,11 @@ namespace motion::control {
 
 namespace {
 
-ChainModel with_rotors(const ChainModel& arm) {
+ChainModel with_rotors(const ChainModel& arm, double wrist_kgm2) {
   std::vector<ChainJointSpec> joints;
   for (Eigen::Index i = 0; i < arm.dof(); ++i) {
     joints.push_back(arm.spec(i));
-    joints.back().armature_kgm2 = i < 3 ? kChainArmatureArm : kChainArmatureWrist;
+    joints.back().armature_kgm2 = i < 3 ? kChainArmatureArm : wrist_kgm2;
   }
   return ChainModel(arm.name(), joints, arm.gravity(), "compliant chain scenario");
 }
@@ -49,8 +49,8 @@ JointVector servo_axis_inertia(const CompliantChainRobotParams& p, const JointVe
   return (m + rigid_tool).diagonal();
 }
 
-CompliantChainScenario chain_scenario(const ChainModel& arm) {
-  CompliantChainScenario s(with_rotors(arm));
+CompliantChainScenario chain_scenario(const ChainModel& arm, double wrist_rotor_kgm2) {
+  CompliantChainScenario s(with_rotors(arm, wrist_rotor_kgm2));
   CompliantChainRobotParams& r = s.robot;
   const Eigen::Index n = r.chain.dof();
   for (Eigen::Index i = 0; i < n; ++i) {

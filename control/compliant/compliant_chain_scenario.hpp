@@ -28,11 +28,11 @@ struct CompliantChainScenario {
 inline constexpr double kChainArmatureArm = 0.40;
 inline constexpr double kChainArmatureWrist = 0.12;
 
-/// The chain scenario on `arm` (config/robots/ur5.urdf): its joints get the armature above and
-/// joint friction; the mount sits on the flange (tool0) with its z turned over, so the tool
-/// hangs along −z from a flange pointing down. Throws std::runtime_error when the start pose
-/// is out of reach.
-CompliantChainScenario chain_scenario(const ChainModel& arm);
+/// The chain scenario on `arm` (config/robots/ur5.urdf): its joints get the armature above (the
+/// wrist's `wrist_rotor_kgm2`, for studying what the wrist's inertia does) and joint friction;
+/// the mount sits on the flange (tool0) with its z turned over, so the tool hangs along −z from
+/// a flange pointing down. Throws std::runtime_error when the start pose is out of reach.
+CompliantChainScenario chain_scenario(const ChainModel& arm, double wrist_rotor_kgm2 = kChainArmatureWrist);
 
 /// The start pose's TCP (the undeflected tool's).
 Vec3 start_tcp(const CompliantChainScenario& s);

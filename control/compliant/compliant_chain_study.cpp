@@ -34,8 +34,8 @@ double worst_conditioning(const CompliantChainRobotParams& p, const Eigen::Matri
 
 }  // namespace
 
-StudyResult run_compliant_chain_study(const StudyOptions& opt, const ChainModel& arm) {
-  CompliantChainScenario sc = chain_scenario(arm);
+StudyResult run_compliant_chain_study(const StudyOptions& opt, const ChainModel& arm, double wrist_rotor_kgm2) {
+  CompliantChainScenario sc = chain_scenario(arm, wrist_rotor_kgm2);
   sc.robot.servo.command_filter_s = opt.interface_filter_s;
   CompliantChainRobot robot(sc.robot);
   robot.reset(sc.start_q, opt.seed);
@@ -61,7 +61,7 @@ StudyResult run_compliant_chain_study(const StudyOptions& opt, const ChainModel&
                   "1/s)-PI at %.0f Hz behind a %.0f Hz interface, %d cycles of delay, M^ = %s kg m^2 (arm and rigid tool at "
                   "q0); %.1f kg tool on a 6-D mount (%.3g N/m, %.3g N m/rad), CoM (%.0f, %.0f, %.0f) mm from the compliance "
                   "centre; sensor noise %.3g um / %.3g urad in the flange's axes, reported in the base's",
-                  kChainArmatureArm, kChainArmatureWrist, joints_text(sc.start_q).c_str(), 1e3 * sc.start_mount_m.x(),
+                  kChainArmatureArm, wrist_rotor_kgm2, joints_text(sc.start_q).c_str(), 1e3 * sc.start_mount_m.x(),
                   1e3 * sc.start_mount_m.y(), 1e3 * sc.start_mount_m.z(), worst, v.position_gain_1_s,
                   v.ticks_per_interface / v.interface_period_s, 1.0 / v.interface_period_s, v.delay_cycles,
                   joints_text(v.axis_mass_kg).c_str(), m.tool_mass_kg, m.stiffness_n_m.z(),

@@ -74,8 +74,9 @@ class ChainModel;
 /// The same study with the 6-axis chain `arm` (config/robots/ur5.urdf) as the sensor's carrier
 /// (control/compliant/compliant_chain_scenario.hpp): the robot level on the joints, the
 /// end-effector level on the TCP through the chain's kinematics. Its feedforward is for
-/// kCompliantChainRobot.
-StudyResult run_compliant_chain_study(const StudyOptions& options, const ChainModel& arm);
+/// kCompliantChainRobot. `wrist_rotor_kgm2`: the wrist joints' reflected rotor inertia
+/// (kChainArmatureWrist is the scenario's).
+StudyResult run_compliant_chain_study(const StudyOptions& options, const ChainModel& arm, double wrist_rotor_kgm2);
 
 /// RMS and maximum of the Euclidean norm of each column (the TCP's distance from its target).
 double rms_norm(const Eigen::MatrixXd& error);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "control/compliant/compliant_chain_scenario.hpp"
 #include "control/compliant/compliant_study.hpp"
 #include "control/io/feedforward_file.hpp"
 #include "control/io/urdf_loader.hpp"
@@ -28,6 +29,7 @@ struct CompliantOptions {
   int iterations = 8;
   int tool_order = 4;
   double interface_filter_ms = 0.0;
+  double wrist_rotor = motion::control::kChainArmatureWrist;
   std::uint64_t seed = 1;
 };
 
@@ -101,7 +103,8 @@ int run(const CompliantOptions& opt) {
   so.tool_order = opt.tool_order;
   so.record = !opt.plot_dir.empty();
   const bool chain = opt.carrier == "chain";
-  const StudyResult r = chain ? motion::control::run_compliant_chain_study(so, motion::control::load_urdf(opt.robots + "/ur5.urdf"))
+  const StudyResult r = chain ? motion::control::run_compliant_chain_study(so, motion::control::load_urdf(opt.robots + "/ur5.urdf"),
+                                                                         opt.wrist_rotor)
                               : motion::control::run_compliant_study(so);
 
   const bool md = opt.format == "md";
@@ -180,6 +183,10 @@ void add_compliant_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   sub->add_option("--seed", opt->seed, "Sensor noise seed")->capture_default_str();
+  sub->add_option("--wrist-rotor", opt->wrist_rotor,
+                  "Chain carrier: the wrist joints' reflected rotor inertia (kg m^2), to study what the wrist's inertia does")
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
   sub->callback([opt]() {
     const int rc = run(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -11,3 +11,6 @@ motion_test(control_compliant_study_test LABELS study
   LIBS motion_control)
 add_test(NAME motion_sim_compliant_claims COMMAND motion-sim compliant)
 set_tests_properties(motion_sim_compliant_claims PROPERTIES LABELS "study")
+# The same study with the 6-axis chain as the carrier (about 12 s).
+add_test(NAME motion_sim_compliant_chain_claims COMMAND motion-sim compliant --carrier chain)
+set_tests_properties(motion_sim_compliant_chain_claims PROPERTIES LABELS "study")
