@@ -1,5 +1,5 @@
 // The compliant-sensor study with the UR5 as the sensor's carrier.
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
