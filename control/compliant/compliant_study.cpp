@@ -10,6 +10,7 @@
 #include "control/compliant/learning_loop.hpp"
 #include "control/compliant/model_fit.hpp"
 #include "control/compliant/model_validation.hpp"
+#include "control/compliant/robot_model_choice.hpp"
 #include "control/compliant/study_carrier.hpp"
 
 namespace motion::control {
@@ -131,51 +132,45 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
                                1e3 * fit.rms_residual));
   }
 
-  // Robot level: the servo's FIR model from a chirp on the commands.
+  // Robot level: the servo's model from a chirp on the commands, its order chosen by where it
+  // is right against a multisine on the commands (robot_model_choice.hpp), the robot level's Q
+  // from that.
   const Eigen::MatrixXd chirp_q = sample_chirp(q0, 0.2, 40.0, 4.0, 2e-3, 4.0, period, 0.3);
   const std::vector<IoRecord> chirp_record = {{chirp_q, carrier.axis_response(run(chirp_q))}};
-  const ModelFit fir = carrier.robot_level_per_axis
-                           ? fit_fir_per_axis(chirp_record, opt.robot_fir_order)
-                           : fit_fir(chirp_record, opt.robot_fir_order, Eigen::MatrixXd::Identity(axes, axes));
-  res.notes.push_back(format("robot level FIR (n_b = %d) from a 0.2-40 Hz chirp: ", opt.robot_fir_order) + fir.describe() +
-                      format(", one-step residual %.3g um", 1e6 * fir.rms_residual));
-  if (!fir.model) return res;
-
-  // The robot level's preview filter, learned on the test trajectory and the chirp.
   CorrectionOptions robot_correction;
   const double encoder_sigma = carrier.encoder_resolution / std::sqrt(12.0);
   robot_correction.prior_information = std::pow(encoder_sigma / opt.prior_sigma_m, 2);
   const std::vector<Eigen::MatrixXd> robot_training = {carrier.axes_for(axis_by_axis(carrier.tcp0, period)), chirp_q};
   const TestRun robot_run = [&](const Eigen::MatrixXd& command) { return carrier.axis_response(run(command)); };
-  // Where the FIR model can be trusted, measured as for the end-effector level below: its
-  // response against a multisine on the commands, and the robot level's Q from it.
   Multisine ms = default_multisine(period);
   ms.amplitude_m *= carrier.multisine_scale;
   ms.acceleration_m_s2 *= carrier.multisine_scale;
-  QFilter robot_q{0.0, period};
+  std::vector<Eigen::MatrixXcd> robot_measured;
   {
     std::vector<Eigen::MatrixXd> in, out;
     for (int axis = 0; axis < static_cast<int>(axes); ++axis) {
       in.push_back(shifted(multisine_signal(ms, axis, 2, period, static_cast<int>(axes)), q0));
       out.push_back(robot_run(in.back()));
     }
-    const std::vector<double> rho = relative_model_error(*fir.model, ms, measured_response(ms, in, out, 2, period), period);
-    robot_q.cutoff_hz = learning_cutoff_hz(ms, rho, opt.contraction);
-    double first_bad = -1.0;
-    for (std::size_t i = 0; i < rho.size() && first_bad < 0.0; ++i) {
-      if (rho[i] >= 1.0) first_bad = ms.frequencies_hz[i];
-    }
-    res.notes.push_back(format("FIR model against a 0.5-%.0f Hz multisine: ||I - G^-1 G_measured|| first reaches 1 at %.1f Hz; "
-                               "robot level Q cut off at %.1f Hz",
-                               ms.frequencies_hz.back(), first_bad, robot_q.cutoff_hz));
-    add("robot_model_validation", 0, "first_divergent_hz", first_bad);
-    add("robot_model_validation", 0, "learning_cutoff_hz", robot_q.cutoff_hz);
+    robot_measured = measured_response(ms, in, out, 2, period);
   }
-  if (!(robot_q.cutoff_hz > 0.0)) {
-    res.notes.push_back("no learning band for the robot level: the FIR model is wrong at every measured frequency");
+  const RobotModelChoice choice = choose_robot_model(chirp_record, opt.robot_fir_order, opt.robot_max_na,
+                                                     carrier.robot_level_per_axis, ms, robot_measured,
+                                                     opt.contraction, period);
+  res.notes.push_back(format("robot level model (n_b = %d) from a 0.2-40 Hz chirp, each against a 0.5-%.0f Hz multisine "
+                             "(||I - G^-1 G_measured||):\n",
+                             opt.robot_fir_order, ms.frequencies_hz.back()) +
+                      choice.describe());
+  if (!choice.ok()) {
+    res.notes.push_back("no learning band for the robot level: every model is wrong at every measured frequency, or refused");
     return res;
   }
-  const FilterLearning robot_level = learn_preview_filter(*fir.model, robot_training, 0, opt.robot_filter_future,
+  const ArxModel& robot_model = *choice.best().fit.model;
+  const QFilter robot_q{choice.best().cutoff_hz, period};
+  add("robot_model_validation", 0, "output_order_na", choice.best().na);
+  add("robot_model_validation", 0, "first_divergent_hz", choice.best().first_divergent_hz);
+  add("robot_model_validation", 0, "learning_cutoff_hz", robot_q.cutoff_hz);
+  const FilterLearning robot_level = learn_preview_filter(robot_model, robot_training, 0, opt.robot_filter_future,
                                                           opt.robot_iterations, robot_run, robot_correction,
                                                           kDefaultMaxCondition, robot_q, carrier.robot_level_per_axis);
   for (std::size_t j = 0; j < robot_level.steps.size(); ++j) {

@@ -18,7 +18,8 @@ struct StudyOptions {
   int robot_iterations = 6;     ///< regressions of the robot level's preview filter
   int tool_iterations = 8;      ///< end-effector corrections on the back-and-forth path
   int training_iterations = 6;  ///< end-effector corrections on each training path of step 3
-  int robot_fir_order = 20;     ///< n_b of the servo's FIR model
+  int robot_fir_order = 20;     ///< n_b of the servo's model
+  int robot_max_na = 4;         ///< its output order is chosen among the FIR model and n_a = 0 … this
   int robot_filter_future = 30; ///< n of eq. 5
   int tool_order = 4;           ///< n_a = n_b of the IIR model
   int tool_filter_past = 10;    ///< n₁ of eq. 10
