@@ -158,9 +158,9 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
                                                      carrier.robot_level_per_axis, ms, robot_measured,
                                                      opt.contraction, period);
   res.notes.push_back(format("robot level model (n_b = %d) from a 0.2-40 Hz chirp, each against a 0.5-%.0f Hz multisine "
-                             "(||I - G^-1 G_measured||):\n",
-                             opt.robot_fir_order, ms.frequencies_hz.back()) +
-                      choice.describe());
+                             "(||I - G^-1 G_measured||):",
+                             opt.robot_fir_order, ms.frequencies_hz.back()));
+  for (const std::string& line : choice.describe()) res.notes.push_back(line);
   if (!choice.ok()) {
     res.notes.push_back("no learning band for the robot level: every model is wrong at every measured frequency, or refused");
     return res;

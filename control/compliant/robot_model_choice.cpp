@@ -28,8 +28,8 @@ RobotModelChoice choose_robot_model(const std::vector<IoRecord>& chirp, int nb, 
   return out;
 }
 
-std::string RobotModelChoice::describe() const {
-  std::string s;
+std::vector<std::string> RobotModelChoice::describe() const {
+  std::vector<std::string> lines;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const RobotModelCandidate& c = candidates[i];
     char line[256];
@@ -39,11 +39,11 @@ std::string RobotModelChoice::describe() const {
     } else {
       std::snprintf(order, sizeof order, "ARX n_a = %d", c.na);
     }
-    std::snprintf(line, sizeof line, "%s  %s: %s; rho first reaches 1 at %.1f Hz, learning band %.1f Hz%s", i == 0 ? "" : "\n",
-                  order, c.fit.describe().c_str(), c.first_divergent_hz, c.cutoff_hz, ok() && i == chosen ? " (chosen)" : "");
-    s += line;
+    std::snprintf(line, sizeof line, "  %s: %s; rho first reaches 1 at %.1f Hz, learning band %.1f Hz%s", order,
+                  c.fit.describe().c_str(), c.first_divergent_hz, c.cutoff_hz, ok() && i == chosen ? " (chosen)" : "");
+    lines.emplace_back(line);
   }
-  return s;
+  return lines;
 }
 
 }  // namespace motion::control

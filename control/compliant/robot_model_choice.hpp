@@ -27,7 +27,7 @@ struct RobotModelChoice {
   std::size_t chosen = 0;  ///< index into candidates; meaningful when ok()
   bool ok() const { return chosen < candidates.size() && candidates[chosen].cutoff_hz > 0.0; }
   const RobotModelCandidate& best() const { return candidates[chosen]; }
-  std::string describe() const;  ///< one line per candidate, the chosen one marked
+  std::vector<std::string> describe() const;  ///< a line per candidate, the chosen one marked
 };
 
 RobotModelChoice choose_robot_model(const std::vector<IoRecord>& chirp, int nb, int max_na, bool per_axis_fir,

@@ -28,6 +28,7 @@ struct CompliantOptions {
   std::string save;
   int iterations = 8;
   int tool_order = 4;
+  int robot_max_na = 4;
   double interface_filter_ms = 0.0;
   double wrist_rotor = motion::control::kChainArmatureWrist;
   std::uint64_t seed = 1;
@@ -101,6 +102,7 @@ int run(const CompliantOptions& opt) {
   so.seed = opt.seed;
   so.interface_filter_s = 1e-3 * opt.interface_filter_ms;
   so.tool_order = opt.tool_order;
+  so.robot_max_na = opt.robot_max_na;
   so.record = !opt.plot_dir.empty();
   const bool chain = opt.carrier == "chain";
   const StudyResult r = chain ? motion::control::run_compliant_chain_study(so, motion::control::load_urdf(opt.robots + "/ur5.urdf"),
@@ -177,6 +179,10 @@ void add_compliant_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--tool-order", opt->tool_order, "n_a = n_b of the end-effector IIR model")
       ->check(CLI::Range(1, 12))
+      ->capture_default_str();
+  sub->add_option("--robot-max-na", opt->robot_max_na,
+                  "Robot level: the highest output order its model is chosen from (-1: the FIR model only, as published)")
+      ->check(CLI::Range(-1, 8))
       ->capture_default_str();
   sub->add_option("--interface-filter-ms", opt->interface_filter_ms,
                   "First-order low-pass in the robot's command interface (ms), as the reference experiment's robot had")

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "control/compliant/robot_model_choice.hpp"
 
@@ -21,6 +22,12 @@ Eigen::MatrixXd white(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) 
     for (Eigen::Index r = 0; r < rows; ++r) m(r, c) = n(rng);
   }
   return m;
+}
+
+std::string lines(const RobotModelChoice& c) {
+  std::string s;
+  for (const std::string& l : c.describe()) s += l + "\n";
+  return s;
 }
 
 /// The exact response of `truth` at every component of `ms`: what a noise-free measurement gives.
@@ -53,14 +60,14 @@ TEST(RobotModelChoice, AResponseThatRingsPastTheFirsTapsGetsOutputTerms) {
   const Multisine ms = default_multisine(kPeriod);
   const RobotModelChoice c =
       choose_robot_model({{u, truth.simulate(u)}}, 20, 3, false, ms, exact_response(truth, ms), 0.5, kPeriod);
-  ASSERT_TRUE(c.ok()) << c.describe();
+  ASSERT_TRUE(c.ok()) << lines(c);
   ASSERT_EQ(c.candidates.size(), 5u);  // the FIR, n_a = 0 … 3
   const RobotModelCandidate& fir = c.candidates.front();
   EXPECT_EQ(fir.na, -1);
-  EXPECT_GT(fir.first_divergent_hz, 0.0) << "the FIR is wrong somewhere: " << c.describe();
+  EXPECT_GT(fir.first_divergent_hz, 0.0) << "the FIR is wrong somewhere: " << lines(c);
   // The truth has A_0 and A_1: n_a = 1 recovers it exactly, so its band is the whole measured one.
-  EXPECT_GE(c.best().na, 1) << c.describe();
-  EXPECT_DOUBLE_EQ(c.best().cutoff_hz, ms.frequencies_hz.back()) << c.describe();
+  EXPECT_GE(c.best().na, 1) << lines(c);
+  EXPECT_DOUBLE_EQ(c.best().cutoff_hz, ms.frequencies_hz.back()) << lines(c);
   EXPECT_LT(fir.cutoff_hz, c.best().cutoff_hz);
   EXPECT_LT(c.best().first_divergent_hz, 0.0) << "the chosen model is right at every measured frequency";
 }
@@ -76,10 +83,10 @@ TEST(RobotModelChoice, AResponseTheFirHoldsKeepsTheFir) {
   const Multisine ms = default_multisine(kPeriod);
   const RobotModelChoice c =
       choose_robot_model({{u, truth.simulate(u)}}, 20, 2, false, ms, exact_response(truth, ms), 0.5, kPeriod);
-  ASSERT_TRUE(c.ok()) << c.describe();
-  EXPECT_EQ(c.best().na, -1) << c.describe();
-  EXPECT_DOUBLE_EQ(c.best().cutoff_hz, ms.frequencies_hz.back()) << c.describe();
-  for (const RobotModelCandidate& k : c.candidates) EXPECT_LE(k.cutoff_hz, c.best().cutoff_hz) << c.describe();
+  ASSERT_TRUE(c.ok()) << lines(c);
+  EXPECT_EQ(c.best().na, -1) << lines(c);
+  EXPECT_DOUBLE_EQ(c.best().cutoff_hz, ms.frequencies_hz.back()) << lines(c);
+  for (const RobotModelCandidate& k : c.candidates) EXPECT_LE(k.cutoff_hz, c.best().cutoff_hz) << lines(c);
 }
 
 TEST(RobotModelChoice, NoRecordsNoChoice) {
