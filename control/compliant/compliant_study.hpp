@@ -18,7 +18,8 @@ struct StudyOptions {
   int robot_iterations = 6;     ///< regressions of the robot level's preview filter
   int tool_iterations = 8;      ///< end-effector corrections on the back-and-forth path
   int training_iterations = 6;  ///< end-effector corrections on each training path of step 3
-  int robot_fir_order = 20;     ///< n_b of the servo's FIR model
+  int robot_fir_order = 20;     ///< n_b of the servo's model
+  int robot_max_na = 4;         ///< its output order is chosen among the FIR model and n_a = 0 … this
   int robot_filter_future = 30; ///< n of eq. 5
   int tool_order = 4;           ///< n_a = n_b of the IIR model
   int tool_filter_past = 10;    ///< n₁ of eq. 10
@@ -69,6 +70,14 @@ struct StudyResult {
 };
 
 StudyResult run_compliant_study(const StudyOptions& options);
+
+class ChainModel;
+/// The same study with the 6-axis chain `arm` (config/robots/ur5.urdf) as the sensor's carrier
+/// (control/compliant/compliant_chain_scenario.hpp): the robot level on the joints, the
+/// end-effector level on the TCP through the chain's kinematics. Its feedforward is for
+/// kCompliantChainRobot. `wrist_rotor_kgm2`: the wrist joints' reflected rotor inertia
+/// (kChainArmatureWrist is the scenario's).
+StudyResult run_compliant_chain_study(const StudyOptions& options, const ChainModel& arm, double wrist_rotor_kgm2);
 
 /// RMS and maximum of the Euclidean norm of each column (the TCP's distance from its target).
 double rms_norm(const Eigen::MatrixXd& error);
