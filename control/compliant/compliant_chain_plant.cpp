@@ -99,11 +99,7 @@ void CompliantChainPlant::rate(const State& s, const JointVector& tau, Rate& r) 
 void CompliantChainPlant::advance(const State& s, const Rate& r, double h, State& out) noexcept {
   out.q = s.q + h * r.qd;
   out.qd = s.qd + h * r.qdd;
-  out.tool.com_m = s.tool.com_m + h * r.tool.com_velocity_m_s;
-  out.tool.com_velocity_m_s = s.tool.com_velocity_m_s + h * r.tool.com_acceleration_m_s2;
-  out.tool.angular_velocity_rad_s = s.tool.angular_velocity_rad_s + h * r.tool.angular_acceleration_rad_s2;
-  out.tool.orientation.coeffs() = s.tool.orientation.coeffs() + h * r.tool.orientation_rate;
-  out.tool.orientation.normalize();
+  out.tool = advance_tool(s.tool, r.tool, h);
 }
 
 void CompliantChainPlant::step(double dt_s, const JointVector& tau) noexcept {

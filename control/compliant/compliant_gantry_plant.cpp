@@ -62,11 +62,7 @@ CompliantGantryPlant::State CompliantGantryPlant::advance(const State& s, const 
   State out;
   out.q = s.q + h * r.qd;
   out.qd = s.qd + h * r.qdd;
-  out.tool.com_m = s.tool.com_m + h * r.tool.com_velocity_m_s;
-  out.tool.com_velocity_m_s = s.tool.com_velocity_m_s + h * r.tool.com_acceleration_m_s2;
-  out.tool.angular_velocity_rad_s = s.tool.angular_velocity_rad_s + h * r.tool.angular_acceleration_rad_s2;
-  out.tool.orientation.coeffs() = s.tool.orientation.coeffs() + h * r.tool.orientation_rate;
-  out.tool.orientation.normalize();
+  out.tool = advance_tool(s.tool, r.tool, h);
   return out;
 }
 

@@ -34,6 +34,16 @@ Mat3 rotation_matrix(const Vec3& theta) noexcept {
 
 }  // namespace
 
+ToolState advance_tool(const ToolState& s, const ToolRate& r, double h) noexcept {
+  ToolState out;
+  out.com_m = s.com_m + h * r.com_velocity_m_s;
+  out.com_velocity_m_s = s.com_velocity_m_s + h * r.com_acceleration_m_s2;
+  out.angular_velocity_rad_s = s.angular_velocity_rad_s + h * r.angular_acceleration_rad_s2;
+  out.orientation.coeffs() = s.orientation.coeffs() + h * r.orientation_rate;
+  out.orientation.normalize();
+  return out;
+}
+
 Vec3 rotation_vector(const Eigen::Quaterniond& q) noexcept {
   Eigen::Quaterniond u = q;
   if (u.w() < 0.0) u.coeffs() = -u.coeffs();

@@ -52,6 +52,10 @@ struct ToolRate {
   Vec3 flange_torque_nm = Vec3::Zero();  ///< on the flange about O, base frame
 };
 
+/// The tool state `h` seconds on along the rate `r` (an Euler stage of the plants' RK4: position,
+/// velocities and orientation, the quaternion renormalised). RT-safe.
+ToolState advance_tool(const ToolState& s, const ToolRate& r, double h) noexcept;
+
 /// Rotation vector θ of a unit quaternion (|θ| ≤ π, the shortest way). RT-safe.
 Vec3 rotation_vector(const Eigen::Quaterniond& q) noexcept;
 
