@@ -27,8 +27,9 @@ struct StudyCarrier {
   CompliantSensorParams sensor;
   double encoder_resolution = 0.0;  ///< the servo's quantum in the axes' units
   double table_stiffness_n_m = 0.0;
-  /// The robot level per axis (diagonal FIR model and preview filter: each joint's servo on its
-  /// own) rather than coupled.
+  /// The robot level per axis: its FIR candidate fitted axis by axis and its preview filter
+  /// diagonal (each joint's servo on its own), rather than coupled. The ARX candidates of the
+  /// model choice (robot_model_choice.hpp) have matrix coefficients on every carrier.
   bool robot_level_per_axis = false;
   /// The validation multisines' amplitude and acceleration bounds relative to the study's
   /// default: a frequency response is only measured where the drives stay within their limits
