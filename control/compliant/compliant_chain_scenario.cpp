@@ -22,8 +22,8 @@ ChainModel with_rotors(const ChainModel& arm, double wrist_kgm2) {
   return ChainModel(arm.name(), joints, arm.gravity(), "compliant chain scenario");
 }
 
-/// tool0 of ur5.urdf in wrist_3_link (0.0823 m along its y, z out of the flange), turned over
-/// about x: a flange pointing down holds the mount's z up, as on the gantry.
+}  // namespace
+
 Eigen::Isometry3d mount_on_flange() {
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   f.translation() = Vec3(0.0, 0.0823, 0.0);
@@ -31,8 +31,6 @@ Eigen::Isometry3d mount_on_flange() {
                    .toRotationMatrix();
   return f;
 }
-
-}  // namespace
 
 JointVector servo_axis_inertia(const CompliantChainRobotParams& p, const JointVector& q) {
   ChainDynamics dyn(p.chain);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "control/compliant/compliant_chain_robot.hpp"
 #include "control/compliant/force_experiment.hpp"
@@ -33,6 +34,11 @@ inline constexpr double kChainArmatureWrist = 0.12;
 /// the mount sits on the flange (tool0) with its z turned over, so the tool hangs along −z from
 /// a flange pointing down. Throws std::runtime_error when the start pose is out of reach.
 CompliantChainScenario chain_scenario(const ChainModel& arm, double wrist_rotor_kgm2 = kChainArmatureWrist);
+
+/// Where the mount sits in ur5.urdf's last link: tool0 (0.0823 m along wrist_3_link's y, z out
+/// of the flange) turned over about x, so a flange pointing down holds the mount's z up, as on
+/// the gantry.
+Eigen::Isometry3d mount_on_flange();
 
 /// The start pose's TCP (the undeflected tool's).
 Vec3 start_tcp(const CompliantChainScenario& s);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "control/compliant/compliant_chain_plant.hpp"
+#include "control/compliant/compliant_chain_scenario.hpp"
 #include "control/io/urdf_loader.hpp"
 
 namespace motion::control {
@@ -23,16 +24,6 @@ ChainModel ur5(double armature) {
     specs.back().armature_kgm2 = armature;
   }
   return ChainModel(m.name(), specs, m.gravity());
-}
-
-/// tool0 of ur5.urdf in the last link, its z turned over so a flange pointing down holds the
-/// mount's z up.
-Eigen::Isometry3d mount_frame() {
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.translation() = Vec3(0.0, 0.0823, 0.0);
-  f.linear() = (Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitX()) * Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()))
-                   .toRotationMatrix();
-  return f;
 }
 
 /// A pose where the flange's axes are far from the base's.
@@ -52,7 +43,7 @@ CompliantMountParams anisotropic_mount(double zeta) {
 }
 
 TEST(CompliantChainPlant, UndampedFrictionlessCellConservesEnergyWithZeroTorque) {
-  CompliantChainPlant plant(ur5(0.1), JointFriction{}, anisotropic_mount(0.0), mount_frame());
+  CompliantChainPlant plant(ur5(0.1), JointFriction{}, anisotropic_mount(0.0), mount_on_flange());
   JointVector qd(6);
   qd << 0.4, -0.3, 0.5, 0.6, -0.5, 0.8;
   plant.reset(generic_pose(), qd);
@@ -78,7 +69,7 @@ TEST(CompliantChainPlant, ToolTranslationRingsAtSqrtKOverMAlongAFlangeAxis) {
   // rotations; the arm held by a huge armature and its holding torque.
   CompliantMountParams p = anisotropic_mount(0.0);
   p.com_m.setZero();
-  CompliantChainPlant plant(ur5(1e9), JointFriction{}, p, mount_frame());
+  CompliantChainPlant plant(ur5(1e9), JointFriction{}, p, mount_on_flange());
   const JointVector q = generic_pose();
   plant.reset(q, JointVector::Zero(6));
   const JointVector hold = plant.holding_torque();
@@ -119,7 +110,7 @@ TEST(CompliantChainPlant, StaticSagIsTheMountsEquilibriumInTheRotatedFlange) {
   // under this flange: K δp = R_fᵀ m g in the flange's axes, the tilt balancing the weight's
   // moment.
   const CompliantMountParams p = anisotropic_mount(0.5);
-  CompliantChainPlant plant(ur5(1e9), JointFriction{}, p, mount_frame());
+  CompliantChainPlant plant(ur5(1e9), JointFriction{}, p, mount_on_flange());
   const JointVector q = generic_pose();
   plant.reset(q, JointVector::Zero(6));
   const JointVector hold = plant.holding_torque();
