@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <memory>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -250,16 +251,24 @@ TEST_F(RealMotiond, ALateJoinerGetsTheEventsFromBeforeIt) {
 
 TEST_F(RealMotiond, RecordingGetsEveryCycleTheLoopRanOrCountsItsLoss) {
   start_daemon();
-  std::mutex m;
-  std::vector<CycleTelemetry> cycles;
-  std::vector<std::uint64_t> batches;
+  // The client lives until TearDown and its listener runs until then: what it fills is shared
+  // with it, never a local of this body that a listener could write after the body has ended.
+  struct Recorded {
+    std::mutex m;
+    std::vector<CycleTelemetry> cycles;
+    std::vector<std::uint64_t> batches;
+  };
+  const auto recorded = std::make_shared<Recorded>();
+  std::mutex& m = recorded->m;
+  std::vector<CycleTelemetry>& cycles = recorded->cycles;
+  std::vector<std::uint64_t>& batches = recorded->batches;
   MotionClient::Options o;
   o.reliable_state = true;
   o.state_depth = 64;
-  o.on_state = [&](const StateSample& s) {
-    std::lock_guard<std::mutex> lock(m);
-    cycles.insert(cycles.end(), s.cycles.begin(), s.cycles.end());
-    batches.push_back(s.batch_sequence);
+  o.on_state = [recorded](const StateSample& s) {
+    std::lock_guard<std::mutex> lock(recorded->m);
+    recorded->cycles.insert(recorded->cycles.end(), s.cycles.begin(), s.cycles.end());
+    recorded->batches.push_back(s.batch_sequence);
   };
   MotionClient& c = connect(o);
   accept(request(CommandKind::kEnable));
@@ -298,13 +307,18 @@ TEST_F(RealMotiond, RecordingGetsEveryCycleTheLoopRanOrCountsItsLoss) {
 
 TEST_F(RealMotiond, DecimationAndBatchingFollowTheConfig) {
   start_daemon({{"state_decimation: 1", "state_decimation: 4"}, {"state_batch: 10", "state_batch: 5"}});
-  std::mutex m;
-  std::vector<StateSample> batches;
+  struct Recorded {  // shared with the listener, which outlives this body (see above)
+    std::mutex m;
+    std::vector<StateSample> batches;
+  };
+  const auto recorded = std::make_shared<Recorded>();
+  std::mutex& m = recorded->m;
+  std::vector<StateSample>& batches = recorded->batches;
   MotionClient::Options o;
   o.reliable_state = true;
-  o.on_state = [&](const StateSample& s) {
-    std::lock_guard<std::mutex> lock(m);
-    batches.push_back(s);
+  o.on_state = [recorded](const StateSample& s) {
+    std::lock_guard<std::mutex> lock(recorded->m);
+    recorded->batches.push_back(s);
   };
   MotionClient& c = connect(o);
   ASSERT_TRUE(within([&] {
