@@ -230,6 +230,12 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
     return runs.back().measured_tcp();
   };
   const auto steps = learn_command(*iir.model, xt, xt, opt.tool_iterations, tool_run, tool_correction, q);
+  // What the learning hands on (to the plots' "after", to step 3's training) is the command
+  // whose run measured best, x_a + s_a against x_t: what a robot controller can judge by.
+  const std::size_t kept = least_error_step(steps);
+  res.notes.push_back(format("end-effector command kept: iteration %zu of %zu (the least measured error, "
+                             "RMS of x_t - (x_a + s_a) %.4g mm)",
+                             kept, steps.size() - 1, 1e3 * steps[kept].error_rms));
   for (std::size_t j = 0; j < runs.size(); ++j) {
     const Eigen::MatrixXd e = runs[j].true_tcp() - xt;
     const int it = static_cast<int>(j);
@@ -242,7 +248,7 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
   }
   if (opt.record) {
     res.before = trace_of(runs.front(), xt, period);
-    res.after = trace_of(runs.back(), xt, period);
+    res.after = trace_of(runs[kept], xt, period);
   }
 
   // What limits the damping of the tilting oscillation, measured: where it rings, where the
@@ -280,11 +286,11 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
   }
 
   // Step 3: the filter of eq. 10 regressed from the optimised runs.
-  std::vector<FilterRecord> training = {{xt, steps.back().command}};
+  std::vector<FilterRecord> training = {{xt, steps[kept].command}};
   for (const Eigen::MatrixXd& path : {axis_by_axis(carrier.tcp0, period), back_and_forth_z_slow(carrier.tcp0, period)}) {
     runs.clear();
     const auto s = learn_command(*iir.model, path, path, opt.training_iterations, tool_run, tool_correction, q);
-    training.push_back({path, s.back().command});
+    training.push_back({path, s[least_error_step(s)].command});
   }
   const FilterFit ke = fit_preview_filter(training, opt.tool_filter_past, opt.tool_filter_future);
   res.notes.push_back(format("end-effector filter (eq. 10, n1 = %d, n2 = %d) from 3 optimised paths: ",

@@ -33,6 +33,14 @@ std::vector<LearningStep> learn_command(const ArxModel& model, const Eigen::Matr
   return steps;
 }
 
+std::size_t least_error_step(const std::vector<LearningStep>& steps) {
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < steps.size(); ++j) {
+    if (steps[j].error_rms < steps[best].error_rms) best = j;
+  }
+  return best;
+}
+
 FilterLearning learn_preview_filter(const ArxModel& model, const std::vector<Eigen::MatrixXd>& desired, int past,
                                     int future, int iterations, const TestRun& run, const CorrectionOptions& options,
                                     double max_condition, const QFilter& q, bool per_axis) {

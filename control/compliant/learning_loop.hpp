@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,6 +32,11 @@ struct LearningStep {
 std::vector<LearningStep> learn_command(const ArxModel& model, const Eigen::MatrixXd& target,
                                         const Eigen::MatrixXd& initial_command, int iterations, const TestRun& run,
                                         const CorrectionOptions& options, const QFilter& q = QFilter{});
+
+/// The step to keep from a learning run: the one whose command gave the least measured error
+/// (the first of equals). A learning that diverges keeps what it started from instead of its
+/// last, worst command; one that converges keeps its last. Index 0 for an empty run.
+std::size_t least_error_step(const std::vector<LearningStep>& steps);
 
 /// One iteration of learning the robot level's preview filter.
 struct FilterLearningStep {

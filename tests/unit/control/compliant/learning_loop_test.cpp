@@ -51,6 +51,25 @@ TEST(LearningLoop, CommandErrorFallsAtEveryIterationDespiteModelError) {
   EXPECT_LT(steps.back().error_rms, 0.01 * steps.front().error_rms);
 }
 
+TEST(LearningLoop, ADivergingLearningKeepsWhatItStartedFromAndAConvergingOneItsLast) {
+  const ArxModel plant = lag_fir(3, 0.8, 40, 0.03);
+  const Eigen::MatrixXd target = quintic_moves(400, Vec3(0.1, 0.05, -0.08), 30.0, 120.0);
+  const TestRun run = [&](const Eigen::MatrixXd& u) { return plant.simulate(u); };
+  const auto converging = learn_command(lag_fir(3, 0.72, 20, 0.0), target, target, 6, run, CorrectionOptions{});
+  ASSERT_LT(converging.back().error_rms, converging.front().error_rms);
+  EXPECT_EQ(least_error_step(converging), converging.size() - 1);
+  // A model three times too weak (its static gain S too: the form fixes it at S): every
+  // correction is three times too large, |1 − G/Ĝ| = 2, and the error grows at every run.
+  ArxModel weak = plant;
+  weak.selection /= 3.0;
+  for (Eigen::MatrixXd& b : weak.b) b /= 3.0;
+  const auto diverging = learn_command(weak, target, target, 6, run, CorrectionOptions{});
+  ASSERT_EQ(diverging.size(), 7u);
+  ASSERT_GT(diverging.back().error_rms, diverging.front().error_rms);
+  EXPECT_EQ(least_error_step(diverging), 0u);
+  EXPECT_EQ(least_error_step({}), 0u);
+}
+
 TEST(LearningLoop, RegressedRobotFilterTracksAnUntrainedTrajectoryWithoutDelay) {
   const ArxModel plant = lag_fir(3, 0.8, 40, 0.0);
   const ArxModel model = lag_fir(3, 0.75, 20, 0.0);
