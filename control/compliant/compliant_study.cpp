@@ -233,6 +233,7 @@ StudyResult run_study(const StudyCarrier& carrier, const StudyOptions& opt) {
   // What the learning hands on (to the plots' "after", to step 3's training) is the command
   // whose run measured best, x_a + s_a against x_t: what a robot controller can judge by.
   const std::size_t kept = least_error_step(steps);
+  res.kept_iteration = static_cast<int>(kept);
   res.notes.push_back(format("end-effector command kept: iteration %zu of %zu (the least measured error, "
                              "RMS of x_t - (x_a + s_a) %.4g mm)",
                              kept, steps.size() - 1, 1e3 * steps[kept].error_rms));

@@ -64,7 +64,8 @@ struct StudyResult {
   std::vector<std::string> notes;  ///< what was identified, with condition numbers
   bool complete = false;           ///< false: a fit was refused and the study stopped (see notes)
   LearnedFeedforward feedforward;
-  PathTrace before, after;              ///< the back-and-forth path, iteration 0 and the last
+  PathTrace before, after;              ///< the back-and-forth path, iteration 0 and the kept one
+  int kept_iteration = 0;               ///< the end-effector learning's kept run (least measured error)
   PathTrace unseen_before, unseen_after;
   std::vector<ForceSample> force_trace;
 };

@@ -149,7 +149,9 @@ int run(const CompliantOptions& opt) {
     plot_path(dir, prefix + "_fig5_before", "back-and-forth along z without end-effector feedforward (iteration 0)",
               r.before);
     plot_path(dir, prefix + "_fig6_after",
-              "back-and-forth along z after " + std::to_string(opt.iterations) + " iterations", r.after);
+              "back-and-forth along z after learning (the kept run: iteration " + std::to_string(r.kept_iteration) +
+                  " of " + std::to_string(opt.iterations) + ")",
+              r.after);
     plot_path(dir, prefix + "_unseen_before", "unseen path without end-effector feedforward", r.unseen_before);
     plot_path(dir, prefix + "_unseen_after", "unseen path with the regressed filter (eq. 10)", r.unseen_after);
     plot_force(dir, prefix, r, 40.0);
