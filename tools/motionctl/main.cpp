@@ -23,6 +23,7 @@
 #include "tools/motionctl/recording.hpp"
 #include "tools/motionctl/stats_view.hpp"
 #include "tools/motionctl/status_view.hpp"
+#include "tools/motionctl/stop_signals.hpp"
 
 namespace {
 
@@ -467,9 +468,11 @@ int main(int argc, char** argv) {
         cycles.insert(cycles.end(), s.cycles.begin(), s.cycles.end());
       };
       Session s(g, false, o);
+      const motion::motionctl::StopSignals signals;  // Ctrl-C or SIGTERM: end early, keep what was recorded
       recording = true;
       const auto t0 = std::chrono::steady_clock::now();
       const bool tty = isatty(STDERR_FILENO);
+      auto next_report = t0;
       for (;;) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::size_t n;
@@ -477,11 +480,16 @@ int main(int argc, char** argv) {
           std::lock_guard<std::mutex> lock(m);
           n = cycles.size();
         }
-        std::fprintf(stderr, "%srecording %.1f / %.1f s, %zu cycles%s", tty ? "\r" : "", std::min(elapsed, record_s), record_s, n,
-                     tty ? "   " : "\n");
-        if (elapsed >= record_s) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(tty ? 100 : 1000));
+        const bool done = elapsed >= record_s || signals.requested();
+        if (done || std::chrono::steady_clock::now() >= next_report) {
+          std::fprintf(stderr, "%srecording %.1f / %.1f s, %zu cycles%s", tty ? "\r" : "", std::min(elapsed, record_s), record_s, n,
+                       tty ? "   " : "\n");
+          next_report += std::chrono::milliseconds(tty ? 100 : 1000);
+        }
+        if (done) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
+      if (signals.requested()) std::fprintf(stderr, "recording ended early by a signal; writing what it has\n");
       recording = false;
       if (tty) std::fprintf(stderr, "\n");
       std::lock_guard<std::mutex> lock(m);

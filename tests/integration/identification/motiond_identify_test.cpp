@@ -132,12 +132,15 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
   enable();
   const std::string urdf = temp_path("arm_id.urdf");
   const std::string csv = temp_path("run.csv");
-  // motionctl record beside the run, long enough for the design, the move to the start, the
-  // excitation and the fit.
-  test::ProcessResult recorded;
-  std::jthread record([&] { recorded = ctl({"record", "--duration", "30", "--out", csv}); });
+  // motionctl record beside the run, from before the identify until after it has ended (how long
+  // the design, the move to the start, the excitation and the fit take depends on the machine's
+  // load): SIGTERM ends the recording and it writes what it has.
+  const std::string record_log = temp_path("record.log");
+  test::BackgroundProcess record(MOTIONCTL_PATH, ctl_args({"record", "--duration", "600", "--out", csv}), record_log);
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const auto r = ctl({"--json", "identify", "--duration", "6", "--out", urdf});
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const int recorded = record.terminate();
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json outcome = last_json(r.output);
   ASSERT_TRUE(outcome.is_object()) << r.output;
@@ -154,8 +157,8 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
 
   // Its torques against what the drives reported over the whole recording (hold, the move to the
   // start, the excitation): a second look at data motiond's fit did not choose.
-  record.join();
-  ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
+  ASSERT_EQ(recorded, 0) << read_file(record_log);
+  EXPECT_NE(read_file(record_log).find("ended early by a signal"), std::string::npos) << read_file(record_log);
   const ident::Recording recording = ident_tool::read_recording_csv(csv, kJoints);
   EXPECT_EQ(recording.torque_timing, ident::TorqueTiming::kMeasured) << "the <axis>_tau_meas column is read";
   ident::SampleReport report;
@@ -176,7 +179,7 @@ TEST_F(MotiondIdentify, WritesAModelThatPredictsTheRecordedTorques) {
   const auto fit = run_process(MOTION_IDENT_PATH, fit_args);
   EXPECT_EQ(fit.exit_code, 0) << fit.output;
   EXPECT_NO_THROW(control::load_urdf(refit));
-  for (const auto& f : {urdf, csv, refit}) std::filesystem::remove(f);
+  for (const auto& f : {urdf, csv, refit, record_log}) std::filesystem::remove(f);
 }
 
 TEST_F(MotiondIdentify, RefusalsAndAStopSayWhyAndWriteNothing) {
