@@ -52,9 +52,13 @@ extern "C" int pthread_mutex_clocklock(pthread_mutex_t* __restrict mutex, clocki
 //   a mutex of motiond's.
 // - a writer serialises into a pooled payload that an in-process reader has just read from; the
 //   pool hands it back through reference counts in uninstrumented code, so TSan sees no order.
+// And one of glibc's, reached through the security plugin: two participants' permissions
+// parsers (PermissionsParser::parse_validity) convert their dates at once, and glibc's tzset
+// replaces its time-zone string under a lock internal to glibc, which TSan cannot see.
 extern "C" const char* __tsan_default_suppressions() {
   return "deadlock:libfastrtps.so\n"
-         "race:eprosima::fastdds::dds::DataWriterImpl::perform_create_new_change\n";
+         "race:eprosima::fastdds::dds::DataWriterImpl::perform_create_new_change\n"
+         "race:tzset_internal\n";
 }
 #endif
 
