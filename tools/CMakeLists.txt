@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(motion-sim)
 add_subdirectory(motion-kin)
 add_subdirectory(motion-ident)

@@ -1,7 +1,6 @@
 // motion-drive-sim: simulated CiA 402 drive nodes on a SocketCAN interface. Runs until killed.
 #include <CLI/CLI.hpp>
 
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -9,12 +8,8 @@
 #include "drivers/canopen/socket_can_port.hpp"
 #include "rt/clock.hpp"
 #include "rt/rt_setup.hpp"
+#include "tools/common/stop_signals.hpp"
 #include "tools/motion-drive-sim/drive_node.hpp"
-
-namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace motion;
@@ -48,8 +43,7 @@ int main(int argc, char** argv) {
   // A drive answers within its cycle: no page may fault once it runs (best effort, as root).
   const rt::RtReport rt_report = rt::prepare_process(rt::RtSettings{});
   if (!rt_report.all_ok()) std::fprintf(stderr, "motion-drive-sim: %s\n", rt_report.failures().c_str());
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGINT, on_signal);
+  const tools::StopSignals stop;
   try {
     drivers::canopen::SocketCanPort port(interface, {false, false});
     std::vector<std::unique_ptr<drivesim::DriveNode>> nodes;
@@ -65,7 +59,7 @@ int main(int argc, char** argv) {
     // one comes within half a tick of it, so a cycle costs the node one wake-up, not two: wake-ups
     // and system calls are what a cycle costs inside user-mode Linux.
     constexpr rt::Nanos kTickSlack = rt::kNanosPerMilli / 2;
-    while (g_stop == 0) {
+    while (!stop.requested()) {
       port.wait_readable(next_tick + kTickSlack - now);
       now = rt::monotonic_now();
       port.begin_batch();

@@ -7,7 +7,6 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -15,11 +14,10 @@
 #include "drivers/ethercat/raw_socket_port.hpp"
 #include "rt/clock.hpp"
 #include "rt/rt_setup.hpp"
+#include "tools/common/stop_signals.hpp"
 #include "tools/motion-ecat-sim/segment.hpp"
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 // The simulated link goes down by taking our end of the link down: the master's end loses its carrier.
 bool set_link(const std::string& interface, bool up) {
@@ -113,8 +111,7 @@ int main(int argc, char** argv) {
     const rt::RtReport r1 = rt::prepare_process(rs);
     const rt::RtReport r2 = rt::prepare_current_thread(rs);
     if (!r1.all_ok() || !r2.all_ok()) std::fprintf(stderr, "motion-ecat-sim: real-time set-up: %s\n", (r1.failures() + r2.failures()).c_str());
-    std::signal(SIGTERM, on_signal);
-    std::signal(SIGINT, on_signal);
+    const tools::StopSignals stop;
 
     drivers::ethercat::RawSocketPort port(interface);
     ecatsim::Segment seg(p, rt::monotonic_now());
@@ -123,7 +120,7 @@ int main(int argc, char** argv) {
     bool link_is_down = false, link_done = false;
     rt::Nanos link_up_at = 0;
     std::uint64_t send_failures = 0;
-    while (g_stop == 0) {
+    while (!stop.requested()) {
       port.wait_readable(rt::kNanosPerMilli);
       std::size_t len = 0;
       rt::Nanos rx = 0;

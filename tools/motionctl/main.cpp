@@ -22,8 +22,8 @@
 #include "tools/motionctl/identify_run.hpp"
 #include "tools/motionctl/recording.hpp"
 #include "tools/motionctl/stats_view.hpp"
+#include "tools/common/stop_signals.hpp"
 #include "tools/motionctl/status_view.hpp"
-#include "tools/motionctl/stop_signals.hpp"
 
 namespace {
 
@@ -468,7 +468,7 @@ int main(int argc, char** argv) {
         cycles.insert(cycles.end(), s.cycles.begin(), s.cycles.end());
       };
       Session s(g, false, o);
-      const motion::motionctl::StopSignals signals;  // Ctrl-C or SIGTERM: end early, keep what was recorded
+      const motion::tools::StopSignals signals;  // Ctrl-C or SIGTERM: end early, keep what was recorded
       recording = true;
       const auto t0 = std::chrono::steady_clock::now();
       const bool tty = isatty(STDERR_FILENO);

@@ -1,6 +1,6 @@
-#include "tools/motionctl/stop_signals.hpp"
+#include "tools/common/stop_signals.hpp"
 
-namespace motion::motionctl {
+namespace motion::tools {
 
 namespace {
 
@@ -14,6 +14,7 @@ StopSignals::StopSignals() {
   g_stop = 0;
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESTART;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &previous_int_);
   sigaction(SIGTERM, &action, &previous_term_);
@@ -26,4 +27,4 @@ StopSignals::~StopSignals() {
 
 bool StopSignals::requested() const noexcept { return g_stop != 0; }
 
-}  // namespace motion::motionctl
+}  // namespace motion::tools
